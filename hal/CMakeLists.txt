@@ -16,3 +16,8 @@ add_subdirectory(f28335)
 add_subdirectory(can/codec)
 # The DSP side of the link over that codec (camera pairing, commands, telemetry).
 add_subdirectory(can/link)
+
+# The host backend's end of the CAN link (the SIL on the simulated bus).
+add_library(nsnt_hal_host_can STATIC host/hal_host_can.c)
+target_link_libraries(nsnt_hal_host_can PUBLIC nsnt_hal_host nsnt_can_link nsnt_task)
+nsnt_firmware_warnings(nsnt_hal_host_can)

@@ -23,6 +23,8 @@ add_library(nsnt_sim STATIC
   src/rng.cpp
   src/encoders.cpp
   src/camera.cpp
+  src/can_bus.cpp
+  src/can_pc_node.cpp
   src/sensors.cpp
   # run/: the two closed loops, their metrics and pacing
   src/run.cpp
@@ -38,7 +40,7 @@ add_library(nsnt_sim STATIC
   src/summary.cpp)
 target_include_directories(nsnt_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(nsnt_sim PUBLIC nsnt_task nsnt_hal_host Eigen3::Eigen
+target_link_libraries(nsnt_sim PUBLIC nsnt_task nsnt_hal_host nsnt_hal_host_can Eigen3::Eigen
                                PRIVATE yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(nsnt_sim PRIVATE NSNT_SIM_VERSION="${PROJECT_VERSION}")
 nsnt_host_warnings(nsnt_sim)

@@ -31,6 +31,8 @@ typedef struct {
     nsnt_telemetry_t telemetry;
     uint32_t telemetry_count;
     uint16_t faults;
+    nsnt_hal_host_camera_source_t camera_source; /* NULL: the queue above */
+    nsnt_hal_host_telemetry_sink_t telemetry_sink;
 } hal_host_state_t;
 
 static hal_host_state_t g_host;
@@ -84,6 +86,16 @@ int16_t nsnt_hal_host_push_camera_pose(const nsnt_pose_t *z, uint32_t capture_us
     g_host.camera_us[slot] = capture_us;
     ++g_host.camera_count;
     return kept_all;
+}
+
+void nsnt_hal_host_set_camera_source(nsnt_hal_host_camera_source_t source)
+{
+    g_host.camera_source = source;
+}
+
+void nsnt_hal_host_set_telemetry_sink(nsnt_hal_host_telemetry_sink_t sink)
+{
+    g_host.telemetry_sink = sink;
 }
 
 nsnt_check_t nsnt_hal_host_configure_wheel_loops(const nsnt_wheel_pi_cfg_t *cfg)
@@ -228,6 +240,9 @@ nsnt_status_t nsnt_hal_read_guidance_pose(nsnt_pose_t *q_N)
 
 nsnt_status_t nsnt_hal_read_camera_pose(nsnt_pose_t *z, uint32_t *capture_us)
 {
+    if (g_host.camera_source != NULL) {
+        return g_host.camera_source(z, capture_us);
+    }
     if (g_host.camera_count == 0u) {
         return NSNT_ERR_NO_DATA;
     }
@@ -248,6 +263,9 @@ void nsnt_hal_publish_telemetry(const nsnt_telemetry_t *telemetry)
 {
     g_host.telemetry = *telemetry;
     ++g_host.telemetry_count;
+    if (g_host.telemetry_sink != NULL) {
+        g_host.telemetry_sink(&g_host.telemetry);
+    }
 }
 
 void nsnt_hal_report_fault(uint16_t fault_bits)

@@ -15,9 +15,12 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -46,11 +49,17 @@ struct Args {
     bool realtime = false;             // --realtime
     std::optional<std::uint64_t> seed; // --seed
     LcmOptions lcm;                    // --lcm, --lcm-log
+    std::string can_log;               // --can-log
 };
 
 // Returns "" when text is a usable --out directory; else why not.
 std::string out_dir_problem(const std::string &text) {
     return text.empty() ? "needs a directory" : "";
+}
+
+// Returns "" when text can name a file to write; else why not.
+std::string file_name_problem(const std::string &text) {
+    return text.empty() ? "needs a file name" : "";
 }
 
 // Adds every option of nsnt-sim to app; parsing fills args. Numbers follow the
@@ -94,6 +103,11 @@ void add_options(CLI::App &app, Args &args) {
     app.add_option("--out", args.out_dir, "write DIR/trace.csv and DIR/summary.json (DIR is created)")
         ->type_name("DIR")
         ->check(CLI::Validator(out_dir_problem, ""));
+    app.add_option("--can-log", args.can_log,
+                   "write every frame of the simulated CAN bus to FILE in candump's log format "
+                   "(realistic mode with can.enabled)")
+        ->type_name("FILE")
+        ->check(CLI::Validator(file_name_problem, ""));
     app.add_flag("--quiet", args.quiet, "no progress line, no summary on stdout")->disable_flag_override();
     detail::add_lcm_options(app, args.lcm);
     app.footer(kExitStatus);
@@ -179,7 +193,22 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
         }
     }
 
+    std::ofstream can_log;
+    if (!args.can_log.empty()) {
+        if (args.ideal || !scenario.realistic.can.enabled) {
+            err << "nsnt-sim: --can-log needs the CAN link: realistic mode (no --ideal) and can.enabled: true in "
+                << scenario.file << "\n";
+            return kExitBadInput;
+        }
+        can_log.open(args.can_log, std::ios::out | std::ios::trunc);
+        if (!can_log) {
+            err << "nsnt-sim: --can-log: cannot create " << args.can_log << ": " << std::strerror(errno) << "\n";
+            return kExitIoError;
+        }
+    }
+
     RunOptions options;
+    options.can_log = args.can_log.empty() ? nullptr : &can_log;
     options.observer = args.out_dir.empty() ? nullptr : &trace;
     options.mode = args.ideal ? Mode::ideal : Mode::realistic;
     options.seed = args.seed;
@@ -219,6 +248,13 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
         std::string error;
         if (!trace.close(error) || !write_summary_json(summary_path, scenario, result, error)) {
             err << "nsnt-sim: " << error << "\n";
+            return kExitIoError;
+        }
+    }
+    if (!args.can_log.empty()) {
+        can_log.close();
+        if (!can_log) {
+            err << "nsnt-sim: --can-log: writing " << args.can_log << " failed\n";
             return kExitIoError;
         }
     }

@@ -10,6 +10,11 @@
 //   3. M = wheel_loop_hz / rate fast ticks: encoder speeds -> firmware PI ->
 //      voltages -> drives -> chain; after each tick the camera takes what is
 //      due and delivers what has arrived.
+// Over the CAN link (can.enabled, the default), "delivers" means: the PC node
+// sends the frame's two halves on the simulated bus, with its heartbeats and
+// the operator's script; the bus runs to the tick and hands the DSP end
+// (nsnt/hal_host_can.h) what has arrived; after step 2 the DSP end's
+// telemetry and heartbeats go on the bus (docs/can.md, "The SIL on the bus").
 #include "run_book.hpp"
 
 #include "nsnt/sim/model/diff_drive.hpp"
@@ -19,6 +24,7 @@
 extern "C" {
 #include "nsnt/control_task.h"
 #include "nsnt/hal_host.h"
+#include "nsnt/hal_host_can.h"
 }
 
 #include <algorithm>
@@ -27,12 +33,18 @@ extern "C" {
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace nsnt::sim::detail {
 
 namespace {
+
+// Wheel speed above which the DSP end counts the vehicle as moving (no
+// parameter writes) [rad/s]: the robot's threshold (robot_config.c).
+constexpr float kMovingThresholdRadps = 0.5f;
 
 // Tractor speed below which the vehicle counts as standing [m/s] and [rad/s]:
 // a few percent of the paper's path speeds (~4 cm/s), above the limit cycle
@@ -97,13 +109,18 @@ private:
 // The realistic closed loop; one instance per run, everything sized in the constructor.
 class RealisticLoop {
 public:
-    RealisticLoop(const Scenario &scenario, std::uint64_t seed)
+    RealisticLoop(const Scenario &scenario, std::uint64_t seed, std::ostream *can_log)
         : s_(scenario), driven_(scenario), sensors_(scenario, seed), n_(scenario.vehicle.size()),
           ticks_per_period_(static_cast<int>(std::lround(scenario.realistic.drives.wheel_loop_hz / scenario.rate_hz))),
           period_s_(1.0 / scenario.rate_hz), tick_s_(1.0 / scenario.realistic.drives.wheel_loop_hz),
           twists_(scenario.vehicle.size() + 1, Twist::Zero()) {
         sample_.n_trailers = n_;
         sample_.realistic = true;
+        if (scenario.realistic.can.enabled) {
+            bus_ = std::make_unique<CanBus>(scenario.realistic.can.bus, seed);
+            bus_->log_to(can_log);
+            pc_ = std::make_unique<PcNode>(scenario.realistic.can);
+        }
     }
 
     // Returns "" after setting up the firmware, the driven plant and the sensors, or why it failed.
@@ -128,6 +145,12 @@ public:
         if (nsnt_hal_host_set_stop_ramp(static_cast<float>(s_.realistic.estimator.stop_ramp_s)).status != NSNT_OK) {
             return "nsnt_hal_host_set_stop_ramp: rejected estimator.stop_ramp";
         }
+        if (bus_) {
+            const nsnt_hal_host_can_cfg_t can = {
+                static_cast<uint32_t>(std::llround(s_.realistic.can.heartbeat_timeout_s * 1e6)), kMovingThresholdRadps,
+                static_cast<float>(period_s_)};
+            nsnt_hal_host_can_enable(&can);
+        }
         driven_.reset(s_.initial_beta_rad, initial_guidance_pose(s_));
         sensors_.reset(driven_);
         result.plant_step_s = tick_s_;
@@ -150,6 +173,13 @@ public:
         nsnt_hal_host_set_wheel_speeds(static_cast<float>(w.right_radps), static_cast<float>(w.left_radps), 1);
 
         nsnt_control_task_step(&task);
+        if (bus_) {
+            nsnt_hal_host_can_after_step(&task);
+            nsnt_can_frame_t f;
+            while (nsnt_hal_host_can_take_tx(&f) != 0) {
+                bus_->send(CanNode::dsp, f, t_us);
+            }
+        }
         fill_sample(task.telemetry, k, beta, w);
     }
 
@@ -181,6 +211,28 @@ public:
     const DrivenPlant &driven() const { return driven_; }
     const Sensors &sensors() const { return sensors_; }
 
+    // Returns what the CAN link did (enabled = false without it).
+    CanRunStats can_stats() const {
+        CanRunStats c;
+        if (!bus_) {
+            return c;
+        }
+        c.enabled = true;
+        c.bus = bus_->stats();
+        c.pc = pc_->stats();
+        const nsnt_hal_host_can_stats_t d = nsnt_hal_host_can_stats();
+        c.dsp_received = d.frames_received;
+        c.dsp_decoded = d.frames_accepted;
+        c.dsp_sent = d.frames_sent;
+        c.dsp_tx_dropped = d.tx_dropped;
+        const nsnt_can_link_t *link = nsnt_hal_host_can_link();
+        for (int r = 0; r < NSNT_CAN_LINK_REFUSAL_COUNT; ++r) {
+            const auto reason = static_cast<nsnt_can_link_refusal_t>(r);
+            c.dsp_refused.emplace_back(nsnt_can_link_refusal_str(reason), link->refused[r]);
+        }
+        return c;
+    }
+
 private:
     // Returns simulation time of fast tick index f [us].
     std::int64_t time_us(long f) const {
@@ -194,10 +246,50 @@ private:
         sensors_.camera().capture(t_us, driven_.plant().guidance_pose());
         CameraFrame frame;
         while (sensors_.camera().pop_delivered(t_us, frame)) {
+            if (bus_) {
+                // The pose at the DBC's resolution, as the frame carries it;
+                // the sample takes it when the DSP end has paired its halves.
+                if (pc_->send_camera(frame, *bus_, &frame.pose)) {
+                    on_bus_.push_back(frame);
+                }
+                continue;
+            }
             const nsnt_pose_t z = to_float(frame.pose);
             nsnt_hal_host_push_camera_pose(&z, hal_clock(frame.capture_us));
             ++frames_since_control_;
             last_frame_ = frame;
+        }
+        if (bus_) {
+            pc_->tick(t_us, *bus_);
+            bus_->run_until(t_us, [this](CanNode to, const nsnt_can_frame_t &f, std::int64_t arrival_us) {
+                if (to == CanNode::dsp) {
+                    dsp_receive(f, arrival_us);
+                } else {
+                    pc_->receive(f, arrival_us);
+                }
+            });
+        }
+    }
+
+    // Hands frame f to the DSP end; when it completes a camera pose, that
+    // frame is the sample's last (frames lost on the way are passed over).
+    void dsp_receive(const nsnt_can_frame_t &f, std::int64_t arrival_us) {
+        const nsnt_can_link_t *link = nsnt_hal_host_can_link();
+        const std::uint16_t before = link->camera_count;
+        (void)nsnt_hal_host_can_receive(&f, hal_clock(arrival_us));
+        if (link->camera_count <= before) {
+            return;
+        }
+        const std::uint32_t capture_us =
+            link->camera[(link->camera_head + link->camera_count - 1u) % NSNT_CAN_LINK_CAMERA_QUEUE].capture_us;
+        while (!on_bus_.empty()) {
+            const CameraFrame sent = on_bus_.front();
+            on_bus_.pop_front();
+            if (hal_clock(sent.capture_us) == capture_us) {
+                ++frames_since_control_;
+                last_frame_ = sent;
+                break;
+            }
         }
     }
 
@@ -234,6 +326,9 @@ private:
     double voltage_right_V_ = 0.0, voltage_left_V_ = 0.0;
     int frames_since_control_ = 0;
     CameraFrame last_frame_;
+    std::unique_ptr<CanBus> bus_; // the CAN link; null when can.enabled is false
+    std::unique_ptr<PcNode> pc_;
+    std::deque<CameraFrame> on_bus_; // camera frames sent, not yet paired by the DSP end
 };
 
 // Writes the verdict of a run that the camera's silence stopped.
@@ -258,7 +353,7 @@ RunResult run_realistic(const Scenario &scenario, const RunOptions &options) {
     const std::uint64_t seed = options.seed ? *options.seed : scenario.realistic.sensors.seed;
     const long K = period_count(scenario);
     nsnt_control_task_t task{};
-    RealisticLoop loop(scenario, seed);
+    RealisticLoop loop(scenario, seed, options.can_log);
     const std::string failure = loop.start(task, result);
     if (!failure.empty()) {
         result.stop_reason = failure;
@@ -308,6 +403,7 @@ RunResult run_realistic(const Scenario &scenario, const RunOptions &options) {
     result.realistic.camera = loop.sensors().camera().stats();
     result.realistic.camera_accepted = task.telemetry.camera_accepted;
     result.realistic.camera_rejected = task.telemetry.camera_rejected;
+    result.realistic.can = loop.can_stats();
     const Twist u0_end = loop.driven().tractor_twist();
     result.realistic.final_tractor_speed_mps = std::fabs(u0_end(1));
     result.realistic.final_tractor_omega_radps = std::fabs(u0_end(0));

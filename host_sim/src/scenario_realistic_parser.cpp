@@ -8,6 +8,7 @@
 #include "numbers.hpp"
 
 extern "C" {
+#include "nsnt/can/link.h"
 #include "nsnt/pose_estimator.h"
 }
 
@@ -60,6 +61,26 @@ bool boolean_or(const MapReader &m, const char *key, bool fallback) {
         return node.Scalar() == "true";
     }
     fail_at(m.file(), m.where(key), m.path_of(key), "expected true or false, got " + describe(node));
+}
+
+// Returns the windows of list key (start >= 0, duration > 0) of map m.
+template <typename Window>
+std::vector<Window> read_windows(const MapReader &m, const char *key) {
+    std::vector<Window> out;
+    const YAML::Node &list = expect_sequence(m.file(), m.require(key), m.path_of(key), m.key_node(key));
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        const MapReader w(m.file(), list[i], m.path_of(key) + "[" + std::to_string(i) + "]",
+                          where(list[i], m.key_node(key)));
+        w.restrict({"start", "duration"});
+        Window d;
+        d.start_s = w.number("start");
+        if (d.start_s < 0.0) {
+            fail_at(m.file(), w.require("start"), w.path_of("start"), "must be >= 0, got " + g9_text(d.start_s));
+        }
+        d.duration_s = w.positive("duration");
+        out.push_back(d);
+    }
+    return out;
 }
 
 // Returns the motor map.
@@ -140,20 +161,7 @@ CameraConfig read_camera(const MapReader &m, double wheel_loop_hz) {
     c.outlier_magnitude_m = non_negative_or(m, "outlier_magnitude", c.outlier_magnitude_m);
     c.outlier_heading_rad = in_range_or(m, "outlier_heading", c.outlier_heading_rad, 0.0, kPi);
     if (m.has("dropouts")) {
-        const YAML::Node &list =
-            expect_sequence(m.file(), m.require("dropouts"), m.path_of("dropouts"), m.key_node("dropouts"));
-        for (std::size_t i = 0; i < list.size(); ++i) {
-            const MapReader w(m.file(), list[i], m.path_of("dropouts") + "[" + std::to_string(i) + "]",
-                              where(list[i], m.key_node("dropouts")));
-            w.restrict({"start", "duration"});
-            CameraDropout d;
-            d.start_s = w.number("start");
-            if (d.start_s < 0.0) {
-                fail_at(m.file(), w.require("start"), w.path_of("start"), "must be >= 0, got " + g9_text(d.start_s));
-            }
-            d.duration_s = w.positive("duration");
-            c.dropouts.push_back(d);
-        }
+        c.dropouts = read_windows<CameraDropout>(m, "dropouts");
     }
     return c;
 }
@@ -256,6 +264,103 @@ EstimatorConfig read_estimator_section(const MapReader &m) {
     e.latency_compensation = boolean_or(m, "latency_compensation", e.latency_compensation);
     e.stop_ramp_s = m.positive_or("stop_ramp", e.stop_ramp_s);
     return e;
+}
+
+namespace {
+
+// Returns one entry of can.operator.
+OperatorAction read_operator_action(const MapReader &a, double duration_s) {
+    static const struct {
+        const char *name;
+        OperatorCommand command;
+    } kCommands[] = {{"arm", OperatorCommand::arm},     {"start", OperatorCommand::start},
+                     {"stop", OperatorCommand::stop},   {"emergency_stop", OperatorCommand::emergency_stop},
+                     {"rearm", OperatorCommand::rearm}, {"parameter", OperatorCommand::parameter}};
+    OperatorAction out;
+    const std::string name = a.string("command");
+    bool known = false;
+    for (const auto &c : kCommands) {
+        if (name == c.name) {
+            out.command = c.command;
+            known = true;
+        }
+    }
+    if (!known) {
+        fail_at(a.file(), a.require("command"), a.path_of("command"),
+                "must be arm, start, stop, emergency_stop, rearm or parameter, got '" + name + "'");
+    }
+    switch (out.command) {
+    case OperatorCommand::start:
+        a.restrict({"at", "command", "trajectory", "start_at"}, "for command start");
+        break;
+    case OperatorCommand::parameter:
+        a.restrict({"at", "command", "name", "value"}, "for command parameter");
+        break;
+    default:
+        a.restrict({"at", "command"}, "for this command");
+        break;
+    }
+    out.at_s = in_range_or(a, "at", 0.0, 0.0, duration_s);
+    if (!a.has("at")) {
+        fail_at(a.file(), a.anchor(), a.path_of("at"), "is required (when the PC sends the command) [s]");
+    }
+    if (out.command == OperatorCommand::start) {
+        out.trajectory_id = static_cast<int>(integer_or(a, "trajectory", 0, 0, 255));
+        // The DSP clock is 32-bit microseconds: it wraps after 4294.967295 s.
+        out.start_at_s = in_range_or(a, "start_at", out.at_s, 0.0, 4294.967295);
+    }
+    if (out.command == OperatorCommand::parameter) {
+        out.parameter = a.string("name");
+        const nsnt_can_link_parameter_t *p = nullptr;
+        std::string names;
+        for (const nsnt_can_link_parameter_t &q : nsnt_can_link_parameters) {
+            names += names.empty() ? "" : ", ";
+            names += q.name;
+            if (out.parameter == q.name) {
+                p = &q;
+            }
+        }
+        if (p == nullptr) {
+            fail_at(a.file(), a.require("name"), a.path_of("name"),
+                    "is not a writable parameter (" + names + "), got '" + out.parameter + "'");
+        }
+        // The DSP's table holds the bounds; a write outside them is sent anyway (the DSP refuses
+        // and counts it), but one the frame cannot carry is refused here.
+        out.value = in_range_or(a, "value", 0.0, -2147.483647, 2147.483647);
+        if (!a.has("value")) {
+            fail_at(a.file(), a.anchor(), a.path_of("value"), std::string("is required (in ") + p->unit + ")");
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+CanConfig read_can_section(const MapReader &m, double duration_s) {
+    m.restrict({"enabled", "bitrate", "loss_rate", "corruption_rate", "replay_rate", "outages", "heartbeat_timeout",
+                "operator"});
+    CanConfig c;
+    c.enabled = boolean_or(m, "enabled", c.enabled);
+    // 125 kbit/s is the slowest rate a camera at 25 Hz and telemetry at 100 Hz fit in; 1 Mbit/s is classic CAN's top.
+    c.bus.bitrate_bps = in_range_or(m, "bitrate", c.bus.bitrate_bps, 125000.0, 1000000.0);
+    c.bus.loss_rate = in_range_or(m, "loss_rate", c.bus.loss_rate, 0.0, 1.0);
+    c.bus.corruption_rate = in_range_or(m, "corruption_rate", c.bus.corruption_rate, 0.0, 1.0);
+    c.bus.replay_rate = in_range_or(m, "replay_rate", c.bus.replay_rate, 0.0, 1.0);
+    if (m.has("outages")) {
+        c.bus.outages = read_windows<CanOutage>(m, "outages");
+    }
+    c.heartbeat_timeout_s = in_range_or(m, "heartbeat_timeout", c.heartbeat_timeout_s, 0.1, 2147.0);
+    if (m.has("operator")) {
+        const YAML::Node &list =
+            expect_sequence(m.file(), m.require("operator"), m.path_of("operator"), m.key_node("operator"));
+        c.operator_script.clear();
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            const MapReader a(m.file(), list[i], m.path_of("operator") + "[" + std::to_string(i) + "]",
+                              where(list[i], m.key_node("operator")));
+            c.operator_script.push_back(read_operator_action(a, duration_s));
+        }
+    }
+    return c;
 }
 
 std::string camera_history_problem(const CameraConfig &camera, double rate_hz) {

@@ -1,5 +1,5 @@
 // scenario_realistic_parser.hpp - the realistic-mode sections of a scenario file
-// (drives:, sensors:, controller.wheel_loop, controller.estimator), read as
+// (drives:, sensors:, can:, controller.wheel_loop, controller.estimator), read as
 // strictly as the rest. Internal to nsnt_sim; scenario_parser.cpp calls them.
 #pragma once
 
@@ -26,6 +26,9 @@ WheelLoopConfig read_wheel_loop_section(const MapReader &wheel_loop);
 
 // Returns controller.estimator except its trailers (the caller reads that chain).
 EstimatorConfig read_estimator_section(const MapReader &estimator);
+
+// Returns the can: section; duration_s bounds the operator's times.
+CanConfig read_can_section(const MapReader &can, double duration_s);
 
 // Returns why the camera's delay reaches past what the estimator keeps (it could
 // never fuse a frame) at control rate rate_hz, or "" when it fits.

@@ -2,6 +2,8 @@
 #include "nsnt/sim/io/summary.hpp"
 
 extern "C" {
+#include "nsnt/can/codec.h"
+#include "nsnt/can/messages.h"
 #include "nsnt/outer_loop.h"
 }
 
@@ -39,7 +41,91 @@ std::string format(const char *fmt, Args... args) {
     return text;
 }
 
-// Adds the realistic mode's sections: estimation, camera, drives, stop, pacing.
+// Returns the hexadecimal text of a CAN identifier ("0x020").
+std::string can_id_text(std::uint32_t id) {
+    return format("0x%03X", static_cast<unsigned>(id));
+}
+
+// Returns the DBC name of identifier id, or its hexadecimal text.
+std::string can_message_name(std::uint32_t id) {
+    const int16_t mi = nsnt_can_message_index(id);
+    return mi >= 0 ? nsnt_can_messages[mi].name : can_id_text(id);
+}
+
+// Adds the CAN link's section (can.enabled only).
+void add_can(Json &j, const Scenario &s, const CanRunStats &c) {
+    if (!c.enabled) {
+        j["can"] = {{"enabled", false}};
+        return;
+    }
+    Json messages = Json::object();
+    for (const auto &[id, m] : c.bus.by_id) {
+        messages[can_message_name(id)] = {
+            {"id", can_id_text(id)},
+            {"sent", m.sent},
+            {"transmitted", m.transmitted},
+            {"delivered", m.delivered},
+            {"lost", m.lost},
+            {"corrupted", m.corrupted},
+            {"replayed", m.replayed},
+            {"outage_dropped", m.outage_dropped},
+            {"max_wait_s", m.max_wait_s},
+            {"max_frame_s", m.max_frame_s},
+        };
+    }
+    Json dsp_refused = Json::object();
+    for (const auto &[reason, n] : c.dsp_refused) {
+        dsp_refused[reason] = n;
+    }
+    Json pc_refused = Json::object();
+    for (int e = 1; e < NSNT_CAN_ERROR_COUNT; ++e) {
+        if (c.pc.refused[e] > 0) {
+            pc_refused[nsnt_can_error_str(static_cast<nsnt_can_error_t>(e))] = c.pc.refused[e];
+        }
+    }
+    const CanBusConfig &b = s.realistic.can.bus;
+    j["can"] = {
+        {"enabled", true},
+        {"bitrate_bps", b.bitrate_bps},
+        {"loss_rate", b.loss_rate},
+        {"corruption_rate", b.corruption_rate},
+        {"replay_rate", b.replay_rate},
+        {"bus_load", c.bus.load()},
+        {"messages", messages},
+        {"dsp",
+         {{"received", c.dsp_received},
+          {"decoded", c.dsp_decoded},
+          {"sent", c.dsp_sent},
+          {"tx_dropped", c.dsp_tx_dropped},
+          {"refused", dsp_refused}}},
+        {"pc",
+         {{"camera_sent", c.pc.camera_sent},
+          {"camera_unsendable", c.pc.camera_unsendable},
+          {"heartbeats_sent", c.pc.heartbeats_sent},
+          {"commands_sent", c.pc.commands_sent},
+          {"received", c.pc.received},
+          {"decoded", c.pc.decoded},
+          {"refused", pc_refused},
+          {"dsp_heartbeats", c.pc.dsp_heartbeats},
+          {"last_dsp_state", c.pc.last_dsp_state},
+          {"telemetry_rejects",
+           {{"crc", c.pc.dsp_rejected_crc},
+            {"counter", c.pc.dsp_rejected_counter},
+            {"range", c.pc.dsp_rejected_range},
+            {"format", c.pc.dsp_rejected_format}}}}},
+    };
+}
+
+// Returns the DSP's refusals of a run, summed over reasons.
+long dsp_refusals(const CanRunStats &c) {
+    long n = 0;
+    for (const auto &r : c.dsp_refused) {
+        n += r.second;
+    }
+    return n;
+}
+
+// Adds the realistic mode's sections: estimation, camera, drives, stop, pacing, can.
 void add_realistic(Json &j, const Scenario &s, const RealisticStats &st) {
     j["estimation"] = {
         {"first_fix_t_s", st.first_fix_t_s},
@@ -75,6 +161,7 @@ void add_realistic(Json &j, const Scenario &s, const RealisticStats &st) {
         {"final_tractor_omega_radps", st.final_tractor_omega_radps},
     };
     j["pacing"] = {{"late_periods", st.pacer_late_periods}, {"overruns", st.pacer_overruns}};
+    add_can(j, s, st.can);
 }
 
 } // namespace
@@ -187,6 +274,20 @@ std::string summary_text(const Scenario &s, const RunResult &r, const std::strin
                     st.estimate_heading_rms_rad * 1e3, st.estimate_heading_max_rad * 1e3);
         t += format("drives     max current %.2f A (limit %.3g A), PI at the supply %.2f %% of ticks\n",
                     st.max_current_A, s.realistic.drives.current_limit_A, st.saturation_fraction * 100.0);
+        if (st.can.enabled) {
+            const CanRunStats &c = st.can;
+            long lost = 0, corrupted = 0, replayed = 0, frames = 0;
+            for (const auto &[id, m] : c.bus.by_id) {
+                frames += m.transmitted;
+                lost += m.lost;
+                corrupted += m.corrupted;
+                replayed += m.replayed;
+            }
+            t += format("can        %.4g kbit/s, load %.1f %%, %ld frames (%ld lost, %ld corrupted, %ld replayed); "
+                        "DSP refused %ld, PC refused %ld\n",
+                        s.realistic.can.bus.bitrate_bps * 1e-3, c.bus.load() * 100.0, frames, lost, corrupted, replayed,
+                        dsp_refusals(c), c.pc.received - c.pc.decoded);
+        }
         if (st.camera_silent) {
             t += format(
                 "stop       camera silent at t = %.6g s; %s; final tractor speed %.2g m/s\n", st.camera_silent_t_s,

@@ -216,8 +216,9 @@ TEST(Cli, HelpExits0WithTheExplanations) {
         }
         // The synopsis first, then what the command does; no CLI11 "REQUIRED" marks.
         EXPECT_EQ(out.rfind("usage: nsnt-sim SCENARIO.yaml [--ideal] [--seed N] [--realtime] [--duration S] "
-                            "[--out DIR] [--quiet]\n"
-                            "                [--lcm [URL]] [--lcm-log FILE]\n\nRuns the nsnt controller",
+                            "[--out DIR]\n"
+                            "                [--can-log FILE] [--quiet] [--lcm [URL]] [--lcm-log FILE]\n\nRuns the "
+                            "nsnt controller",
                             0),
                   0u)
             << out;

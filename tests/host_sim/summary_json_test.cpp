@@ -113,6 +113,7 @@ TEST(Json, HoldsTheRunAsItWas) {
                                            "drives",
                                            "stop",
                                            "pacing",
+                                           "can",
                                            "wall_time_s",
                                            "real_time_factor",
                                            "verdict",

@@ -39,6 +39,20 @@ void nsnt_hal_host_set_guidance_pose(const nsnt_pose_t *q_N, int16_t valid);
  * oldest sample was dropped to make room, as a receive FIFO would. */
 int16_t nsnt_hal_host_push_camera_pose(const nsnt_pose_t *z, uint32_t capture_us);
 
+/* Where nsnt_hal_read_camera_pose() takes its samples from, instead of the
+ * queue of nsnt_hal_host_push_camera_pose(): the contract of that function. */
+typedef nsnt_status_t (*nsnt_hal_host_camera_source_t)(nsnt_pose_t *z, uint32_t *capture_us);
+
+/* Called with each record nsnt_hal_publish_telemetry() publishes. */
+typedef void (*nsnt_hal_host_telemetry_sink_t)(const nsnt_telemetry_t *telemetry);
+
+/* Sets the camera source (NULL: the push queue, the power-on default). The
+ * CAN link of the SIL (nsnt/hal_host_can.h) plugs in here. */
+void nsnt_hal_host_set_camera_source(nsnt_hal_host_camera_source_t source);
+
+/* Sets the telemetry sink (NULL: none, the power-on default). */
+void nsnt_hal_host_set_telemetry_sink(nsnt_hal_host_telemetry_sink_t sink);
+
 /* Configures the two wheel PI speed loops the fast loop runs (both wheels
  * the same gains), keeping the stop ramp. Returns the check of cfg. */
 nsnt_check_t nsnt_hal_host_configure_wheel_loops(const nsnt_wheel_pi_cfg_t *cfg);

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace nsnt::sim {
@@ -97,12 +98,59 @@ struct EstimatorConfig {
     std::optional<Chain> trailers; // the predictor's geometry; the true vehicle when absent
 };
 
+struct CanOutage {
+    double start_s = 0.0;    // frames whose transmission would start in [start, start + duration)
+    double duration_s = 0.0; // are not transmitted (a pulled cable) [s], > 0
+};
+
+// The faults and the rate of the simulated bus.
+struct CanBusConfig {
+    double bitrate_bps = 1e6;     // the robot's bus: 1 Mbit/s
+    double loss_rate = 0.0;       // per frame: on the wire, but lost at its receiver, in [0, 1]
+    double corruption_rate = 0.0; // per frame: one data bit flipped where the bus CRC does not see it, in [0, 1]
+    double replay_rate = 0.0;     // per frame: the same bytes delivered once more right after, in [0, 1]
+    std::vector<CanOutage> outages;
+};
+
+// What the operator sends (operator_command and parameter_write, docs/can.md).
+enum class OperatorCommand {
+    arm,
+    start,
+    stop,
+    emergency_stop,
+    rearm,
+    parameter
+};
+
+struct OperatorAction {
+    double at_s = 0.0; // when the PC sends it [s]
+    OperatorCommand command = OperatorCommand::arm;
+    int trajectory_id = 0;   // start
+    double start_at_s = 0.0; // start: the trajectory's t = 0 on the DSP clock [s]
+    std::string parameter;   // parameter: its scenario key (the link's parameter table)
+    double value = 0.0;      // parameter: in its unit
+};
+
+// The CAN link of the realistic mode: camera poses, operator commands and
+// telemetry as frames over a simulated bus (docs/can.md, "The SIL on the bus").
+struct CanConfig {
+    bool enabled = true; // false: camera poses go straight to the firmware (no bus)
+    CanBusConfig bus;
+    double heartbeat_timeout_s = 0.3; // the DSP's PC heartbeat timeout (3 heartbeat_pc periods)
+    // The operator's script; by default arm and start at t = 0 (start_at 0).
+    std::vector<OperatorAction> operator_script = {
+        OperatorAction{0.0, OperatorCommand::arm, 0, 0.0, "", 0.0},
+        OperatorAction{0.0, OperatorCommand::start, 0, 0.0, "", 0.0},
+    };
+};
+
 // Everything the realistic mode adds to a scenario.
 struct RealisticConfig {
     DriveConfig drives;
     SensorConfig sensors;
     WheelLoopConfig wheel_loop;
     EstimatorConfig estimator;
+    CanConfig can;
 };
 
 } // namespace nsnt::sim

@@ -101,13 +101,13 @@
       s.current_right_A, state_t, current_right_A) \
     X(current_left,  real, realistic, "A", "left motor current at the end of the period", \
       s.current_left_A, state_t, current_left_A) \
-    X(camera,      integer, realistic, "1", "camera frames delivered to the firmware since the previous period (read in this one)", \
+    X(camera,      integer, realistic, "1", "camera frames sent to the firmware since the previous period (read in this one)", \
       s.camera_samples, vision_t, samples_in_period) \
-    X(camera_theta, real, realistic, "rad", "heading of the last delivered frame, as measured (held between frames)", \
+    X(camera_theta, real, realistic, "rad", "heading of the last frame sent, as measured and carried (over CAN: at the DBC resolution; held between frames)", \
       s.camera_pose.theta_rad, vision_t, theta_rad) \
-    X(camera_x,    real, realistic, "m", "x of the last delivered frame, as measured", \
+    X(camera_x,    real, realistic, "m", "x of the last frame sent, as measured and carried", \
       s.camera_pose.x_m, vision_t, x_m) \
-    X(camera_y,    real, realistic, "m", "y of the last delivered frame, as measured", \
+    X(camera_y,    real, realistic, "m", "y of the last frame sent, as measured and carried", \
       s.camera_pose.y_m, vision_t, y_m) \
     X(camera_capture_t, real, realistic, "s", "when the image of that frame was taken", \
       s.camera_capture_t_s, vision_t, capture_t_s) \

@@ -8,6 +8,8 @@
 // never sees the true state.
 #pragma once
 
+#include "nsnt/sim/can/bus.hpp"
+#include "nsnt/sim/can/pc_node.hpp"
 #include "nsnt/sim/run/metrics.hpp"
 #include "nsnt/sim/run/pacer.hpp"
 #include "nsnt/sim/run/sample.hpp"
@@ -21,6 +23,7 @@ extern "C" {
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -57,6 +60,19 @@ struct RunOptions {
     // Called about every progress_interval_s of wall time; may be empty.
     std::function<void(const Progress &)> progress;
     double progress_interval_s = 0.25;
+    // Realistic mode over the CAN link: every frame on the simulated bus in
+    // candump's log format (--can-log); not owned; may be null.
+    std::ostream *can_log = nullptr;
+};
+
+// What the CAN link of a realistic run did (can.enabled).
+struct CanRunStats {
+    bool enabled = false;
+    CanBusStats bus;
+    PcNodeStats pc;
+    // The DSP end: frames handed in and decoded, and the link's refusals by reason.
+    long dsp_received = 0, dsp_decoded = 0, dsp_sent = 0, dsp_tx_dropped = 0;
+    std::vector<std::pair<std::string, long>> dsp_refused; // nsnt_can_link_refusal_str, count
 };
 
 // What the realistic mode adds to a run's results.
@@ -80,6 +96,7 @@ struct RealisticStats {
     double final_tractor_omega_radps = 0.0; // |true omega_0| at the end
     long pacer_late_periods = 0;            // --realtime: periods that started late
     long pacer_overruns = 0;
+    CanRunStats can;
 };
 
 struct RunResult {

@@ -16,6 +16,9 @@ enum class RandomStream : std::uint64_t {
     camera_latency = 2,
     camera_dropout = 3,
     camera_outlier = 4,
+    can_loss = 5,
+    can_corruption = 6,
+    can_replay = 7,
 };
 
 // Returns the seed of stream for a run seeded with seed (SplitMix64 of both).

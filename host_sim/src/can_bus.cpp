@@ -1,0 +1,180 @@
+// The simulated CAN bus (nsnt/sim/can/bus.hpp).
+#include "nsnt/sim/can/bus.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace nsnt::sim {
+
+namespace {
+
+constexpr int kFixedTailBits = 13; // CRC delimiter, ACK slot, ACK delimiter, 7 EOF, 3 intermission
+
+// Appends the n low bits of v, most significant first.
+void put_bits(std::vector<int> &bits, std::uint32_t v, int n) {
+    for (int i = n - 1; i >= 0; --i) {
+        bits.push_back(static_cast<int>((v >> i) & 1u));
+    }
+}
+
+// Returns the CAN CRC-15 (polynomial 0x4599, initial 0) of bits.
+std::uint32_t crc15(const std::vector<int> &bits) {
+    std::uint32_t crc = 0;
+    for (const int b : bits) {
+        const std::uint32_t next = static_cast<std::uint32_t>(b) ^ ((crc >> 14) & 1u);
+        crc = (crc << 1) & 0x7FFFu;
+        if (next != 0u) {
+            crc ^= 0x4599u;
+        }
+    }
+    return crc;
+}
+
+std::int64_t ns_of_s(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
+
+} // namespace
+
+int can_frame_bits(const nsnt_can_frame_t &f) {
+    std::vector<int> bits;
+    bits.reserve(128);
+    bits.push_back(0); // SOF
+    put_bits(bits, f.id & 0x7FFu, 11);
+    bits.push_back(0); // RTR: data frame
+    bits.push_back(0); // IDE: 11-bit identifier
+    bits.push_back(0); // r0
+    const int dlc = std::min<int>(f.dlc, NSNT_CAN_MAX_DLC);
+    put_bits(bits, static_cast<std::uint32_t>(dlc), 4);
+    for (int i = 0; i < dlc; ++i) {
+        put_bits(bits, f.data[i] & 0xFFu, 8);
+    }
+    put_bits(bits, crc15(bits), 15);
+    // Stuffing: after five equal bits the sender inserts their complement,
+    // which itself starts the next run.
+    int stuffed = 0, run = 0, last = -1;
+    for (const int b : bits) {
+        if (b == last) {
+            ++run;
+        } else {
+            last = b;
+            run = 1;
+        }
+        if (run == 5) {
+            ++stuffed;
+            last = 1 - b;
+            run = 1;
+        }
+    }
+    return static_cast<int>(bits.size()) + stuffed + kFixedTailBits;
+}
+
+CanBus::CanBus(const CanBusConfig &cfg, std::uint64_t seed)
+    : cfg_(cfg), loss_(seed, RandomStream::can_loss), corruption_(seed, RandomStream::can_corruption),
+      replay_(seed, RandomStream::can_replay) {}
+
+void CanBus::log_to(std::ostream *out, const char *iface) {
+    log_ = out;
+    iface_ = iface;
+}
+
+void CanBus::send(CanNode from, const nsnt_can_frame_t &f, std::int64_t ready_us) {
+    pending_.push_back(Pending{from, f, ready_us * 1000, order_++});
+    ++stats_.by_id[f.id].sent;
+}
+
+bool CanBus::in_outage(std::int64_t t_ns) const {
+    return std::any_of(cfg_.outages.begin(), cfg_.outages.end(), [t_ns](const CanOutage &o) {
+        return t_ns >= ns_of_s(o.start_s) && t_ns < ns_of_s(o.start_s + o.duration_s);
+    });
+}
+
+void CanBus::log_frame(const nsnt_can_frame_t &f, std::int64_t end_ns) {
+    if (log_ == nullptr) {
+        return;
+    }
+    char text[64];
+    int n = std::snprintf(text, sizeof text, "(%lld.%06lld) %s %03X#", static_cast<long long>(end_ns / 1000000000),
+                          static_cast<long long>((end_ns / 1000) % 1000000), iface_, static_cast<unsigned>(f.id));
+    for (unsigned i = 0; i < f.dlc && i < NSNT_CAN_MAX_DLC && n > 0 && n < 60; ++i) {
+        n += std::snprintf(text + n, sizeof text - static_cast<std::size_t>(n), "%02X", f.data[i] & 0xFFu);
+    }
+    *log_ << text << '\n';
+}
+
+void CanBus::finish(const Pending &p, std::int64_t end_ns, const Deliver &deliver) {
+    CanIdStats &st = stats_.by_id[p.frame.id];
+    nsnt_can_frame_t wire = p.frame;
+    // A flipped payload bit past the bus CRC: the wire (and the log) carry it.
+    if (cfg_.corruption_rate > 0.0 && corruption_.bernoulli(cfg_.corruption_rate) && wire.dlc > 0) {
+        const int bit = static_cast<int>(corruption_.uniform01() * 8.0 * wire.dlc);
+        wire.data[bit / 8] = static_cast<uint16_t>(wire.data[bit / 8] ^ (1u << (bit % 8)));
+        ++st.corrupted;
+    }
+    log_frame(wire, end_ns);
+    const CanNode to = p.from == CanNode::pc ? CanNode::dsp : CanNode::pc;
+    const std::int64_t arrival_us = end_ns / 1000;
+    if (cfg_.loss_rate > 0.0 && loss_.bernoulli(cfg_.loss_rate)) {
+        ++st.lost;
+        return;
+    }
+    deliver(to, wire, arrival_us);
+    ++st.delivered;
+    if (cfg_.replay_rate > 0.0 && replay_.bernoulli(cfg_.replay_rate)) {
+        deliver(to, wire, arrival_us);
+        ++st.delivered;
+        ++st.replayed;
+    }
+}
+
+void CanBus::run_until(std::int64_t t_us, const Deliver &deliver) {
+    const std::int64_t t_ns = t_us * 1000;
+    for (;;) {
+        if (busy_) {
+            if (on_wire_end_ns_ > t_ns) {
+                break;
+            }
+            busy_ = false;
+            idle_from_ns_ = on_wire_end_ns_;
+            finish(on_wire_, on_wire_end_ns_, deliver);
+            continue;
+        }
+        if (pending_.empty()) {
+            break;
+        }
+        // The next transmission starts when the bus is idle and a frame is
+        // ready; among the frames ready then, the lowest identifier wins.
+        const auto earliest = std::min_element(pending_.begin(), pending_.end(),
+                                               [](const Pending &a, const Pending &b) { return a.ready_ns < b.ready_ns; });
+        const std::int64_t start_ns = std::max(idle_from_ns_, earliest->ready_ns);
+        if (start_ns >= t_ns) {
+            break;
+        }
+        auto winner = pending_.end();
+        for (auto it = pending_.begin(); it != pending_.end(); ++it) {
+            if (it->ready_ns <= start_ns &&
+                (winner == pending_.end() || it->frame.id < winner->frame.id ||
+                 (it->frame.id == winner->frame.id && it->order < winner->order))) {
+                winner = it;
+            }
+        }
+        const Pending p = *winner;
+        pending_.erase(winner);
+        CanIdStats &st = stats_.by_id[p.frame.id];
+        if (in_outage(start_ns)) {
+            ++st.outage_dropped;
+            continue;
+        }
+        const double frame_s = can_frame_bits(p.frame) / cfg_.bitrate_bps;
+        const std::int64_t frame_ns = ns_of_s(frame_s);
+        ++st.transmitted;
+        st.max_wait_s = std::max(st.max_wait_s, static_cast<double>(start_ns - p.ready_ns) * 1e-9);
+        st.max_frame_s = std::max(st.max_frame_s, frame_s);
+        stats_.busy_s += static_cast<double>(frame_ns) * 1e-9;
+        busy_ = true;
+        on_wire_ = p;
+        on_wire_end_ns_ = start_ns + frame_ns;
+    }
+    stats_.end_s = std::max(stats_.end_s, static_cast<double>(t_ns) * 1e-9);
+}
+
+} // namespace nsnt::sim
