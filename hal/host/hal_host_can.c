@@ -125,8 +125,8 @@ void nsnt_hal_host_can_after_step(nsnt_control_task_t *task)
         if (nsnt_can_link_build_heartbeat(&g_can.link, link_state(), nsnt_hal_time_us(), &f).error == NSNT_CAN_OK) {
             send(&f);
         }
-        if (g_can.telemetry != NULL && nsnt_can_link_build_board(&g_can.link, g_can.telemetry, 0u, &f).error ==
-                                           NSNT_CAN_OK) {
+        if (g_can.telemetry != NULL &&
+            nsnt_can_link_build_board(&g_can.link, g_can.telemetry, 0u, &f).error == NSNT_CAN_OK) {
             send(&f);
         }
     }

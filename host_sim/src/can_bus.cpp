@@ -18,8 +18,13 @@ void put_bits(std::vector<int> &bits, std::uint32_t v, int n) {
     }
 }
 
-// Returns the CAN CRC-15 (polynomial 0x4599, initial 0) of bits.
-std::uint32_t crc15(const std::vector<int> &bits) {
+std::int64_t ns_of_s(double s) {
+    return static_cast<std::int64_t>(std::llround(s * 1e9));
+}
+
+} // namespace
+
+std::uint32_t can_crc15(const std::vector<int> &bits) {
     std::uint32_t crc = 0;
     for (const int b : bits) {
         const std::uint32_t next = static_cast<std::uint32_t>(b) ^ ((crc >> 14) & 1u);
@@ -30,10 +35,6 @@ std::uint32_t crc15(const std::vector<int> &bits) {
     }
     return crc;
 }
-
-std::int64_t ns_of_s(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
-
-} // namespace
 
 int can_frame_bits(const nsnt_can_frame_t &f) {
     std::vector<int> bits;
@@ -48,7 +49,7 @@ int can_frame_bits(const nsnt_can_frame_t &f) {
     for (int i = 0; i < dlc; ++i) {
         put_bits(bits, f.data[i] & 0xFFu, 8);
     }
-    put_bits(bits, crc15(bits), 15);
+    put_bits(bits, can_crc15(bits), 15);
     // Stuffing: after five equal bits the sender inserts their complement,
     // which itself starts the next run.
     int stuffed = 0, run = 0, last = -1;
@@ -143,17 +144,17 @@ void CanBus::run_until(std::int64_t t_us, const Deliver &deliver) {
         }
         // The next transmission starts when the bus is idle and a frame is
         // ready; among the frames ready then, the lowest identifier wins.
-        const auto earliest = std::min_element(pending_.begin(), pending_.end(),
-                                               [](const Pending &a, const Pending &b) { return a.ready_ns < b.ready_ns; });
+        const auto earliest =
+            std::min_element(pending_.begin(), pending_.end(),
+                             [](const Pending &a, const Pending &b) { return a.ready_ns < b.ready_ns; });
         const std::int64_t start_ns = std::max(idle_from_ns_, earliest->ready_ns);
         if (start_ns >= t_ns) {
             break;
         }
         auto winner = pending_.end();
         for (auto it = pending_.begin(); it != pending_.end(); ++it) {
-            if (it->ready_ns <= start_ns &&
-                (winner == pending_.end() || it->frame.id < winner->frame.id ||
-                 (it->frame.id == winner->frame.id && it->order < winner->order))) {
+            if (it->ready_ns <= start_ns && (winner == pending_.end() || it->frame.id < winner->frame.id ||
+                                             (it->frame.id == winner->frame.id && it->order < winner->order))) {
                 winner = it;
             }
         }

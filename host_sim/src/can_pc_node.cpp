@@ -16,7 +16,9 @@ namespace nsnt::sim {
 namespace {
 
 // Returns the DSP's 32-bit microsecond clock at simulation time t_us (lockstep, it wraps).
-std::int64_t dsp_clock(std::int64_t t_us) { return static_cast<std::int64_t>(static_cast<std::uint64_t>(t_us) & 0xFFFFFFFFu); }
+std::int64_t dsp_clock(std::int64_t t_us) {
+    return static_cast<std::int64_t>(static_cast<std::uint64_t>(t_us) & 0xFFFFFFFFu);
+}
 
 // Returns the operator_command.command value of c (docs/can.md).
 std::int64_t command_code(OperatorCommand c) {
@@ -94,7 +96,9 @@ bool PcNode::send_camera(const CameraFrame &frame, CanBus &bus, Pose *on_wire) {
     }
     ++stats_.camera_sent;
     const nsnt_can_signal_t *sig = nsnt_can_messages[NSNT_CAN_MSG_CAMERA_POSE].signals;
-    const auto phys = [&](std::uint16_t i) { return static_cast<double>(nsnt_can_to_phys(&sig[i], pose.raw[i])); };
+    const auto phys = [&](std::uint16_t i) {
+        return static_cast<double>(nsnt_can_to_phys(&sig[i], pose.raw[i]));
+    };
     *on_wire = Pose{phys(NSNT_CAN_SIG_CAMERA_POSE_HEADING), phys(NSNT_CAN_SIG_CAMERA_POSE_X),
                     phys(NSNT_CAN_SIG_CAMERA_POSE_Y)};
     return true;
@@ -175,8 +179,7 @@ void PcNode::receive(const nsnt_can_frame_t &f, std::int64_t arrival_us) {
         stats_.dsp_rejected_counter =
             static_cast<std::uint32_t>(v.raw[NSNT_CAN_SIG_TELEMETRY_REJECTS_REJECTED_COUNTER]);
         stats_.dsp_rejected_range = static_cast<std::uint32_t>(v.raw[NSNT_CAN_SIG_TELEMETRY_REJECTS_REJECTED_RANGE]);
-        stats_.dsp_rejected_format =
-            static_cast<std::uint32_t>(v.raw[NSNT_CAN_SIG_TELEMETRY_REJECTS_REJECTED_FORMAT]);
+        stats_.dsp_rejected_format = static_cast<std::uint32_t>(v.raw[NSNT_CAN_SIG_TELEMETRY_REJECTS_REJECTED_FORMAT]);
         break;
     default:
         break;

@@ -226,9 +226,14 @@ public:
         c.dsp_sent = d.frames_sent;
         c.dsp_tx_dropped = d.tx_dropped;
         const nsnt_can_link_t *link = nsnt_hal_host_can_link();
+        // Keys for summary.json, in the order of nsnt_can_link_refusal_t.
+        static const char *const kRefusalKeys[] = {
+            "crc",         "counter_repeat",    "counter_stale",    "range",          "dlc",        "format",
+            "not_for_dsp", "unknown_parameter", "parameter_bounds", "not_standstill", "queue_full", "camera_unpaired"};
+        static_assert(sizeof kRefusalKeys / sizeof kRefusalKeys[0] == NSNT_CAN_LINK_REFUSAL_COUNT,
+                      "a key per refusal reason");
         for (int r = 0; r < NSNT_CAN_LINK_REFUSAL_COUNT; ++r) {
-            const auto reason = static_cast<nsnt_can_link_refusal_t>(r);
-            c.dsp_refused.emplace_back(nsnt_can_link_refusal_str(reason), link->refused[r]);
+            c.dsp_refused.emplace_back(kRefusalKeys[r], link->refused[r]);
         }
         return c;
     }

@@ -77,11 +77,14 @@ void add_can(Json &j, const Scenario &s, const CanRunStats &c) {
     for (const auto &[reason, n] : c.dsp_refused) {
         dsp_refused[reason] = n;
     }
+    // Keys for the codec's errors, in the order of nsnt_can_error_t.
+    static const char *const kErrorKeys[] = {
+        "ok",  "null",  "extended_id",    "unknown_id",    "dlc",     "byte",     "crc",
+        "mux", "range", "counter_repeat", "counter_stale", "message", "nonfinite"};
+    static_assert(sizeof kErrorKeys / sizeof kErrorKeys[0] == NSNT_CAN_ERROR_COUNT, "a key per codec error");
     Json pc_refused = Json::object();
     for (int e = 1; e < NSNT_CAN_ERROR_COUNT; ++e) {
-        if (c.pc.refused[e] > 0) {
-            pc_refused[nsnt_can_error_str(static_cast<nsnt_can_error_t>(e))] = c.pc.refused[e];
-        }
+        pc_refused[kErrorKeys[e]] = c.pc.refused[e];
     }
     const CanBusConfig &b = s.realistic.can.bus;
     j["can"] = {

@@ -5,7 +5,8 @@
 #    frame table are what tools/nsnt_can_gen.py makes from the DBC;
 #  - can.cantools_cross_check: cantools (an independent DBC implementation)
 #    encodes and the C codec decodes, and the reverse, over every signal's range;
-#    and cantools decodes the link's telemetry frames and encodes the frames it takes.
+#    and cantools decodes the link's telemetry frames and encodes the frames it takes;
+#    python-can and cantools read nsnt-sim's --can-log (test_sil_can_log.py).
 add_executable(can_codec_test codec_test.cpp)
 target_link_libraries(can_codec_test PRIVATE nsnt_can_codec GTest::gtest_main)
 nsnt_host_warnings(can_codec_test)
@@ -35,7 +36,7 @@ if(EXISTS "${NSNT_PYTHON}")
            COMMAND "${NSNT_PYTHON}" -m pytest -q -p no:cacheprovider tests/can
            WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
   set_tests_properties(can.cantools_cross_check PROPERTIES
-    ENVIRONMENT "NSNT_CAN_CODEC_IO=$<TARGET_FILE:nsnt-can-codec-io>;NSNT_CAN_LINK_IO=$<TARGET_FILE:nsnt-can-link-io>")
+    ENVIRONMENT "NSNT_CAN_CODEC_IO=$<TARGET_FILE:nsnt-can-codec-io>;NSNT_CAN_LINK_IO=$<TARGET_FILE:nsnt-can-link-io>;NSNT_SIM=$<$<TARGET_EXISTS:nsnt-sim>:$<TARGET_FILE:nsnt-sim>>")
 else()
   foreach(t can.generated_match_dbc can.cantools_cross_check)
     add_test(NAME ${t}

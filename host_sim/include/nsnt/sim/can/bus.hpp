@@ -31,15 +31,15 @@ enum class CanNode {
 
 // Counts of one identifier.
 struct CanIdStats {
-    long sent = 0;             // handed to the bus
-    long transmitted = 0;      // put on the wire
-    long delivered = 0;        // to the receiving node (replays included)
-    long lost = 0;             // lost at the receiver
-    long corrupted = 0;        // delivered with a flipped bit
-    long replayed = 0;         // delivered twice
-    long outage_dropped = 0;   // not sent: an outage window
-    double max_wait_s = 0.0;   // longest time from ready to the start of transmission [s]
-    double max_frame_s = 0.0;  // longest frame on the wire [s]
+    long sent = 0;            // handed to the bus
+    long transmitted = 0;     // put on the wire
+    long delivered = 0;       // to the receiving node (replays included)
+    long lost = 0;            // lost at the receiver
+    long corrupted = 0;       // delivered with a flipped bit
+    long replayed = 0;        // delivered twice
+    long outage_dropped = 0;  // not sent: an outage window
+    double max_wait_s = 0.0;  // longest time from ready to the start of transmission [s]
+    double max_frame_s = 0.0; // longest frame on the wire [s]
 };
 
 struct CanBusStats {
@@ -49,6 +49,9 @@ struct CanBusStats {
     // Returns busy_s / end_s (0 before any time passed).
     double load() const { return end_s > 0.0 ? busy_s / end_s : 0.0; }
 };
+
+// Returns the CAN CRC-15 (polynomial 0x4599, initial value 0) of bits (each 0 or 1).
+std::uint32_t can_crc15(const std::vector<int> &bits);
 
 // Returns the number of bits frame f (11-bit identifier, data frame) takes on
 // the wire: SOF to CRC with their stuff bits, then the 13 fixed bits (CRC

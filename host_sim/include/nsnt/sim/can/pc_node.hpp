@@ -25,12 +25,12 @@ extern "C" {
 namespace nsnt::sim {
 
 struct PcNodeStats {
-    long camera_sent = 0;         // camera frames sent as their two halves
-    long camera_unsendable = 0;   // not encodable (outside the DBC's range): not sent
-    long heartbeats_sent = 0;     // heartbeat_pc
-    long commands_sent = 0;       // operator_command and parameter_write
-    long received = 0;            // frames from the DSP
-    long decoded = 0;             // of those, decoded
+    long camera_sent = 0;                             // camera frames sent as their two halves
+    long camera_unsendable = 0;                       // not encodable (outside the DBC's range): not sent
+    long heartbeats_sent = 0;                         // heartbeat_pc
+    long commands_sent = 0;                           // operator_command and parameter_write
+    long received = 0;                                // frames from the DSP
+    long decoded = 0;                                 // of those, decoded
     std::array<long, NSNT_CAN_ERROR_COUNT> refused{}; // the rest, by the codec's error
     long dsp_heartbeats = 0;
     double last_dsp_heartbeat_s = -1.0; // arrival of the last heartbeat_dsp [s]

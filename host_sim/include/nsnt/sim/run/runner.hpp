@@ -72,7 +72,7 @@ struct CanRunStats {
     PcNodeStats pc;
     // The DSP end: frames handed in and decoded, and the link's refusals by reason.
     long dsp_received = 0, dsp_decoded = 0, dsp_sent = 0, dsp_tx_dropped = 0;
-    std::vector<std::pair<std::string, long>> dsp_refused; // nsnt_can_link_refusal_str, count
+    std::vector<std::pair<std::string, long>> dsp_refused; // by nsnt_can_link_refusal_t: key, count
 };
 
 // What the realistic mode adds to a run's results.
