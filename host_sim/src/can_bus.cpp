@@ -2,6 +2,7 @@
 #include "nsnt/sim/can/bus.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -11,11 +12,29 @@ namespace {
 
 constexpr int kFixedTailBits = 13; // CRC delimiter, ACK slot, ACK delimiter, 7 EOF, 3 intermission
 
-// Appends the n low bits of v, most significant first.
-void put_bits(std::vector<int> &bits, std::uint32_t v, int n) {
-    for (int i = n - 1; i >= 0; --i) {
-        bits.push_back(static_cast<int>((v >> i) & 1u));
+// The bits of a frame from SOF to the end of its CRC (at most 19 + 64 + 15).
+struct FrameBits {
+    std::array<std::uint8_t, 98> bit{};
+    std::size_t n = 0;
+    // Appends the k low bits of v, most significant first.
+    void put(std::uint32_t v, int k) {
+        for (int i = k - 1; i >= 0; --i) {
+            bit[n++] = static_cast<std::uint8_t>((v >> i) & 1u);
+        }
     }
+};
+
+// Returns the CRC-15 of bits[0, n).
+template <typename Bits> std::uint32_t crc15_of(const Bits &bits, std::size_t n) {
+    std::uint32_t crc = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t next = static_cast<std::uint32_t>(bits[i] != 0) ^ ((crc >> 14) & 1u);
+        crc = (crc << 1) & 0x7FFFu;
+        if (next != 0u) {
+            crc ^= 0x4599u;
+        }
+    }
+    return crc;
 }
 
 std::int64_t ns_of_s(double s) {
@@ -25,48 +44,38 @@ std::int64_t ns_of_s(double s) {
 } // namespace
 
 std::uint32_t can_crc15(const std::vector<int> &bits) {
-    std::uint32_t crc = 0;
-    for (const int b : bits) {
-        const std::uint32_t next = static_cast<std::uint32_t>(b) ^ ((crc >> 14) & 1u);
-        crc = (crc << 1) & 0x7FFFu;
-        if (next != 0u) {
-            crc ^= 0x4599u;
-        }
-    }
-    return crc;
+    return crc15_of(bits, bits.size());
 }
 
 int can_frame_bits(const nsnt_can_frame_t &f) {
-    std::vector<int> bits;
-    bits.reserve(128);
-    bits.push_back(0); // SOF
-    put_bits(bits, f.id & 0x7FFu, 11);
-    bits.push_back(0); // RTR: data frame
-    bits.push_back(0); // IDE: 11-bit identifier
-    bits.push_back(0); // r0
+    FrameBits b;
+    b.put(0, 1); // SOF
+    b.put(f.id & 0x7FFu, 11);
+    b.put(0, 3); // RTR (data frame), IDE (11-bit identifier), r0
     const int dlc = std::min<int>(f.dlc, NSNT_CAN_MAX_DLC);
-    put_bits(bits, static_cast<std::uint32_t>(dlc), 4);
+    b.put(static_cast<std::uint32_t>(dlc), 4);
     for (int i = 0; i < dlc; ++i) {
-        put_bits(bits, f.data[i] & 0xFFu, 8);
+        b.put(f.data[i] & 0xFFu, 8);
     }
-    put_bits(bits, can_crc15(bits), 15);
+    b.put(crc15_of(b.bit, b.n), 15);
     // Stuffing: after five equal bits the sender inserts their complement,
     // which itself starts the next run.
     int stuffed = 0, run = 0, last = -1;
-    for (const int b : bits) {
-        if (b == last) {
+    for (std::size_t i = 0; i < b.n; ++i) {
+        const int bit = b.bit[i];
+        if (bit == last) {
             ++run;
         } else {
-            last = b;
+            last = bit;
             run = 1;
         }
         if (run == 5) {
             ++stuffed;
-            last = 1 - b;
+            last = 1 - bit;
             run = 1;
         }
     }
-    return static_cast<int>(bits.size()) + stuffed + kFixedTailBits;
+    return static_cast<int>(b.n) + stuffed + kFixedTailBits;
 }
 
 CanBus::CanBus(const CanBusConfig &cfg, std::uint64_t seed)
