@@ -25,7 +25,8 @@ struct FrameBits {
 };
 
 // Returns the CRC-15 of bits[0, n).
-template <typename Bits> std::uint32_t crc15_of(const Bits &bits, std::size_t n) {
+template <typename Bits>
+std::uint32_t crc15_of(const Bits &bits, std::size_t n) {
     std::uint32_t crc = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t next = static_cast<std::uint32_t>(bits[i] != 0) ^ ((crc >> 14) & 1u);

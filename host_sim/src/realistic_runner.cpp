@@ -317,6 +317,10 @@ private:
         s.camera_pose = last_frame_.pose;
         s.camera_capture_t_s = static_cast<double>(last_frame_.capture_us) * 1e-6;
         s.camera_outlier = last_frame_.outlier;
+        // The fast loop's state at t_k, before this period's ticks.
+        const nsnt_fast_loop_out_t fast = nsnt_hal_host_fast_output();
+        s.target_faults = nsnt_hal_host_fast_loop()->latched_target;
+        s.drive_factor = fast.drives_enabled ? static_cast<double>(fast.stop_factor) : 0.0;
     }
 
     const Scenario &s_;

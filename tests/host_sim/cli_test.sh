@@ -166,12 +166,12 @@ realistic_out)
     [ "$rc" -eq 0 ] || fail "exited $rc: $(cat "$work/err")"
     trace="$work/run/trace.csv"
     ideal_header="t,theta_r,x_r,y_r,theta_N,x_N,y_N,beta_1,beta_2,beta_3,omega_0,v_0,omega_Nr,v_Nr,e_theta,e_x,e_y,e_pos,omega_0_raw,v_0_raw,scale,wheel_right,wheel_left,jackknife,fault"
-    extra="theta_N_est,x_N_est,y_N_est,beta_meas_1,beta_meas_2,beta_meas_3,wheel_meas_right,wheel_meas_left,wheel_true_right,wheel_true_left,voltage_right,voltage_left,current_right,current_left,camera,camera_theta,camera_x,camera_y,camera_capture_t,camera_outlier,camera_accepted,camera_rejected,status,stop_factor"
+    extra="theta_N_est,x_N_est,y_N_est,beta_meas_1,beta_meas_2,beta_meas_3,wheel_meas_right,wheel_meas_left,wheel_true_right,wheel_true_left,voltage_right,voltage_left,current_right,current_left,camera,camera_theta,camera_x,camera_y,camera_capture_t,camera_outlier,camera_accepted,camera_rejected,status,stop_factor,target_fault,drive_factor"
     [ "$(head -1 "$trace")" = "$ideal_header,$extra" ] || fail "header: $(head -1 "$trace")"
     rows=$(($(wc -l <"$trace") - 1))
     [ "$rows" -eq 300 ] || fail "$rows rows, want 300"
-    cols=$(awk -F, 'NR > 1 && NF != 49 { bad++ } END { print bad + 0 }' "$trace")
-    [ "$cols" -eq 0 ] || fail "$cols rows without 49 columns"
+    cols=$(awk -F, 'NR > 1 && NF != 51 { bad++ } END { print bad + 0 }' "$trace")
+    [ "$cols" -eq 0 ] || fail "$cols rows without 51 columns"
     grep -qi "nan" "$trace" && fail "a NaN in the trace"
     # 77: ctest reports the case as skipped (SKIP_RETURN_CODE), not as passed.
     [ -n "$NSNT_PYTHON3" ] || { echo "SKIPPED: no python3, summary.json not parsed"; exit 77; }
@@ -184,6 +184,12 @@ assert d["camera"]["delivered"] > 60 and d["camera"]["accepted"] > 60, d["camera
 assert 0 < d["estimation"]["position_rms_m"] < 0.01, d["estimation"]
 assert d["drives"]["max_current_A"] <= d["drives"]["current_limit_A"]
 assert d["stop"]["camera_silent"] is False
+c = d["can"]
+assert c["enabled"] is True and c["bitrate_bps"] == 1e6, c
+assert 0.05 < c["bus_load"] < 0.5, c["bus_load"]
+assert c["messages"]["camera_pose"]["delivered"] == d["camera"]["delivered"], c["messages"]["camera_pose"]
+assert all(n == 0 for n in c["dsp"]["refused"].values()), c["dsp"]["refused"]
+assert c["pc"]["decoded"] == c["pc"]["received"] > 0, c["pc"]
 PY
     ;;
 seed_bytes)

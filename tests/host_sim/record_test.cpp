@@ -120,7 +120,8 @@ TEST_P(TraceRows, HeaderAndEveryRowHaveTheColumnsOfTheRecord) {
         const std::string appended =
             ",theta_N_est,x_N_est,y_N_est,beta_meas_1,wheel_meas_right,wheel_meas_left,wheel_true_right,"
             "wheel_true_left,voltage_right,voltage_left,current_right,current_left,camera,camera_theta,camera_x,"
-            "camera_y,camera_capture_t,camera_outlier,camera_accepted,camera_rejected,status,stop_factor";
+            "camera_y,camera_capture_t,camera_outlier,camera_accepted,camera_rejected,status,stop_factor,target_fault,"
+            "drive_factor";
         EXPECT_EQ(lines[0], realistic ? ideal + appended : ideal);
     }
     for (std::size_t row = 1; row < lines.size(); ++row) {
@@ -155,7 +156,8 @@ TEST(TraceRows, TheWidestRowAtTheMostTrailersIsWrittenWhole) {
     s.wheel_right_radps = s.wheel_left_radps = s.e_theta_rad = s.e_x_m = s.e_y_m = s.e_pos_m = wide;
     s.wheel_meas_right_radps = s.wheel_meas_left_radps = s.wheel_true_right_radps = s.wheel_true_left_radps = wide;
     s.voltage_right_V = s.voltage_left_V = s.current_right_A = s.current_left_A = wide;
-    s.camera_capture_t_s = s.stop_factor = wide;
+    s.camera_capture_t_s = s.stop_factor = s.drive_factor = wide;
+    s.target_faults = std::numeric_limits<std::uint16_t>::max();
     s.jackknife = s.camera_samples = s.status = std::numeric_limits<int>::min();
     s.faults = std::numeric_limits<std::uint16_t>::max();
     s.camera_accepted = s.camera_rejected = std::numeric_limits<std::uint32_t>::max();

@@ -129,6 +129,8 @@ class Bridge:
         s.mode = self.types.run_status_t.MODE_REALISTIC
         s.status, s.faults, s.jackknife = int(st["status"]), int(st["faults"]), int(st["jackknife_joints"])
         s.stop_factor = self._get("telemetry_wheels", "stop_factor")
+        s.target_faults = int(st["target_faults"])
+        s.drive_factor = math.nan  # not on the bus
         s.e_theta_rad = self._get("telemetry_error", "e_heading")
         s.e_x_m = self._get("telemetry_error", "e_x")
         s.e_y_m = self._get("telemetry_error", "e_y")

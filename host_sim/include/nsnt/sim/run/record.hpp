@@ -120,7 +120,11 @@
     X(status,      integer, realistic, "1", "nsnt_status_t of the control step (e.g. waiting for the first fix, camera silent)", \
       s.status, run_status_t, status) \
     X(stop_factor, real, realistic, "1", "the controlled stop's ramp, 1 normally", \
-      s.stop_factor, run_status_t, stop_factor)
+      s.stop_factor, run_status_t, stop_factor) \
+    X(target_fault, integer, realistic, "1", "NSNT_TARGET_FAULT_* bits the fast loop holds latched at t_k (operator stop, link lost, not armed, ...)", \
+      s.target_faults, run_status_t, target_faults) \
+    X(drive_factor, real, realistic, "1", "the fast loop's stop ramp at t_k: 1 drives as commanded, 0 cut", \
+      s.drive_factor, run_status_t, drive_factor)
 // clang-format on
 
 namespace nsnt::sim {

@@ -41,6 +41,8 @@ struct PeriodSample {
     double amplification = 0.0;        // ||J^_1^-1 ... J^_N^-1||_2 of the model at the true beta
     int status = 0;                    // nsnt_status_t of the control step
     double stop_factor = 1.0;          // controlled-stop ramp, 1 normally
+    std::uint16_t target_faults = 0;   // NSNT_TARGET_FAULT_* latched in the fast loop (realistic)
+    double drive_factor = 1.0;         // the fast loop's stop ramp, 0 with the drives cut (realistic)
     std::uint32_t camera_accepted = 0; // firmware counters since start (0 in ideal mode)
     std::uint32_t camera_rejected = 0;
 
