@@ -6,6 +6,7 @@
 
 #include "nsnt/fast_loop.h"
 #include "nsnt/hal.h"
+#include "nsnt/mathf.h"
 
 nsnt_check_t nsnt_control_task_init(nsnt_control_task_t *task, const nsnt_controller_cfg_t *cfg)
 {
@@ -147,6 +148,112 @@ nsnt_status_t nsnt_control_task_rearm(nsnt_control_task_t *task)
     return NSNT_OK;
 }
 
+nsnt_task_start_t nsnt_control_task_start(nsnt_control_task_t *task, uint32_t start_at_us)
+{
+    int32_t elapsed_us;
+    if (task == NULL || !task->initialised) {
+        return NSNT_TASK_START_NOT_INITIALISED;
+    }
+    /* Restarting the reference under a latched stop would restart its ramp
+     * from the step counter: the operator re-arms first. */
+    if (task->stopping) {
+        return NSNT_TASK_START_STOPPING;
+    }
+    elapsed_us = nsnt_clock_elapsed(nsnt_hal_time_us(), start_at_us);
+    if (elapsed_us > NSNT_TASK_START_MAX_PAST_US) {
+        return NSNT_TASK_START_TOO_OLD;
+    }
+    if (elapsed_us < -NSNT_TASK_START_MAX_FUTURE_US) {
+        return NSNT_TASK_START_TOO_FAR_AHEAD;
+    }
+    task->start_at_us = start_at_us;
+    task->clock = NSNT_TASK_CLOCK_WAITING;
+    return NSNT_TASK_START_TAKEN;
+}
+
+int16_t nsnt_control_task_started(const nsnt_control_task_t *task)
+{
+    return (int16_t)(task != NULL && task->clock == NSNT_TASK_CLOCK_STARTED);
+}
+
+nsnt_tune_result_t nsnt_control_task_tune(nsnt_control_task_t *task, nsnt_tunable_t which, float value)
+{
+    if (task == NULL || !task->initialised) {
+        return NSNT_TUNE_NOT_INITIALISED;
+    }
+    if (which == NSNT_TUNE_OUTER_K0 || which == NSNT_TUNE_OUTER_XI) {
+        nsnt_controller_cfg_t c = task->cfg;
+        if (c.outer.law != NSNT_LAW_SAMSON) {
+            return NSNT_TUNE_NOT_IN_USE;
+        }
+        if (which == NSNT_TUNE_OUTER_K0) {
+            c.outer.samson.k0_pm2 = value;
+        } else {
+            c.outer.samson.xi = value;
+        }
+        if (nsnt_controller_cfg_check(&c).status != NSNT_OK) {
+            return NSNT_TUNE_NOT_ADMISSIBLE;
+        }
+        task->cfg = c;
+        return NSNT_TUNE_APPLIED;
+    }
+    if (which == NSNT_TUNE_ESTIMATOR_GAIN_POSITION || which == NSNT_TUNE_ESTIMATOR_GAIN_HEADING ||
+        which == NSNT_TUNE_ESTIMATOR_GATE_POSITION || which == NSNT_TUNE_ESTIMATOR_GATE_HEADING) {
+        nsnt_estimator_cfg_t e = task->estimator.cfg;
+        if (!task->use_estimator) {
+            return NSNT_TUNE_NOT_IN_USE;
+        }
+        if (which == NSNT_TUNE_ESTIMATOR_GAIN_POSITION) {
+            e.gain_position = value;
+        } else if (which == NSNT_TUNE_ESTIMATOR_GAIN_HEADING) {
+            e.gain_heading = value;
+        } else if (which == NSNT_TUNE_ESTIMATOR_GATE_POSITION) {
+            e.gate_position_m = value;
+        } else {
+            e.gate_heading_rad = value;
+        }
+        if (nsnt_estimator_check(&e).status != NSNT_OK) {
+            return NSNT_TUNE_NOT_ADMISSIBLE;
+        }
+        task->estimator.cfg = e; /* the estimator reads its configuration at every predict and fuse */
+        return NSNT_TUNE_APPLIED;
+    }
+    return NSNT_TUNE_UNKNOWN;
+}
+
+/* Returns the periods of dt_s nearest to elapsed_us >= 0. */
+static uint32_t periods_in(int32_t elapsed_us, float dt_s)
+{
+    return (uint32_t)((float)elapsed_us * 1e-6f / dt_s + 0.5f);
+}
+
+/* Takes a pending start at the beginning of a step (see
+ * nsnt_control_task_start). Returns 1 while the reference is held at t = 0. */
+static int16_t take_start(nsnt_control_task_t *task)
+{
+    const int32_t elapsed_us = nsnt_clock_elapsed(nsnt_hal_time_us(), task->start_at_us);
+    const uint32_t step = elapsed_us > 0 ? periods_in(elapsed_us, task->dt_s) : 0u;
+    if (task->clock == NSNT_TASK_CLOCK_WAITING) {
+        nsnt_ref_sample_t ref;
+        /* The reference afresh: its heading continued from t = 0, not from
+         * where the free-running one had turned to. */
+        (void)nsnt_ref_init(&task->ref_gen, &task->cfg.reference); /* checked at init */
+        /* The estimate was aligned to the free-running reference's heading:
+         * bring it within pi of the new one (whole turns, the same pose). */
+        if (task->use_estimator && nsnt_estimator_has_fix(&task->estimator) &&
+            nsnt_ref_sample(&task->ref_gen, (float)step * task->dt_s, &ref) == NSNT_OK) {
+            nsnt_estimator_align_heading(&task->estimator, ref.pose.theta_rad);
+        }
+    }
+    task->step = step;
+    if (elapsed_us < 0) {
+        task->clock = NSNT_TASK_CLOCK_HOLDING;
+        return 1;
+    }
+    task->clock = NSNT_TASK_CLOCK_STARTED;
+    return 0;
+}
+
 nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
 {
     nsnt_controller_input_t in;
@@ -155,6 +262,7 @@ nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
     nsnt_status_t pose_status = NSNT_OK;
     const uint16_t n = task->cfg.model.n_trailers;
     int16_t inputs_ok;
+    int16_t holding = 0;
 
     tm->step = task->step;
     tm->stop_factor = 1.0f;
@@ -166,6 +274,10 @@ nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
         nsnt_hal_write_wheel_speeds(0.0f, 0.0f);
         nsnt_hal_report_fault(tm->faults);
         return NSNT_ERR_NOT_INITIALISED;
+    }
+    if (task->clock == NSNT_TASK_CLOCK_WAITING || task->clock == NSNT_TASK_CLOCK_HOLDING) {
+        holding = take_start(task);
+        tm->step = task->step;
     }
 
     /* inputs_ok: the joint angles, the wheel speeds (with the estimator) and
@@ -203,12 +315,18 @@ nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
         nsnt_controller_command_zero(tm);
         status = NSNT_ERR_NO_FIX;
     }
+    if (holding) {
+        /* The operator's t = 0 lies ahead: stand, the reference at t = 0. */
+        nsnt_controller_command_zero(tm);
+    }
     tm->status = status;
     nsnt_hal_write_wheel_speeds(tm->wheel_right_radps, tm->wheel_left_radps);
     if (tm->faults != NSNT_FAULT_NONE) {
         nsnt_hal_report_fault(tm->faults);
     }
     nsnt_hal_publish_telemetry(tm);
-    ++task->step;
+    if (!holding) {
+        ++task->step;
+    }
     return status;
 }

@@ -637,18 +637,18 @@ TEST_F(HalF28335, AfterBootTheDrivesStayCutUntilArmAndStart)
     run_ms(20, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 0) << "not armed";
     EXPECT_NE(g_nsnt_f28_hal.fast.latched_target & NSNT_TARGET_FAULT_NOT_ARMED, 0u);
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_START), NSNT_F28_OPERATOR_REFUSED) << "start before arm";
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_ARM), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_START), NSNT_CAN_OPERATOR_REFUSED) << "start before arm";
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_ARM), NSNT_CAN_OPERATOR_DONE);
     run_ms(20, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 0) << "armed, not started";
     pc_deliver(0u, pc_command(++counter_, NSNT_CAN_COMMAND_START, 7u, 2500000u));
-    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_F28_OPERATOR_DONE);
-    EXPECT_EQ(g_nsnt_f28_hal.trajectory_id, 7u);
-    EXPECT_EQ(g_nsnt_f28_hal.start_at_us, 2500000u);
+    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_CAN_OPERATOR_DONE);
+    EXPECT_EQ(g_nsnt_f28_hal.op.trajectory_id, 7u);
+    EXPECT_EQ(g_nsnt_f28_hal.op.start_at_us, 2500000u);
     nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
     run_ms(2, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 1) << "started";
-    EXPECT_EQ(g_nsnt_f28_hal.commands_refused, 1u);
+    EXPECT_EQ(g_nsnt_f28_hal.op.commands_refused, 1u);
 }
 
 TEST_F(HalF28335, EmergencyStopCutsAtTheNextFastTickAndLatches)
@@ -657,7 +657,7 @@ TEST_F(HalF28335, EmergencyStopCutsAtTheNextFastTickAndLatches)
     nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
     run_ms(5, 0.0f);
     ASSERT_EQ(g_nsnt_f28_hal.drives_enabled, 1);
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_EMERGENCY_STOP), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_EMERGENCY_STOP), NSNT_CAN_OPERATOR_DONE);
     fast();
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 0) << "cut at once, no ramp";
     EXPECT_EQ(nsnt_f28_epwm1_regs.AQCSFRC, NSNT_F28_AQCSFRC_CSFA_LOW);
@@ -666,7 +666,7 @@ TEST_F(HalF28335, EmergencyStopCutsAtTheNextFastTickAndLatches)
     run_ms(50, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 0) << "latched: new setpoints do not drive";
     // The operator's re-arm releases it; the next setpoints drive again.
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM), NSNT_CAN_OPERATOR_DONE);
     nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
     run_ms(2, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 1);
@@ -678,7 +678,7 @@ TEST_F(HalF28335, ControlledStopRampsThenCutsAndReArmDrivesAgain)
     ASSERT_EQ(boot(), 0u);
     nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
     run_ms(5, 0.0f);
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_STOP), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_STOP), NSNT_CAN_OPERATOR_DONE);
     fast();
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 1) << "a ramp, not a cut";
     EXPECT_LT(g_nsnt_f28_hal.stop_factor, 1.0f);
@@ -687,7 +687,7 @@ TEST_F(HalF28335, ControlledStopRampsThenCutsAndReArmDrivesAgain)
     run_ms(ramp_ms + 5, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 0) << "cut at the ramp's end";
     EXPECT_EQ(g_nsnt_f28_hal.fast.latched_target, NSNT_TARGET_FAULT_OPERATOR_STOP);
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM), NSNT_CAN_OPERATOR_DONE);
     nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
     run_ms(2, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 1);
@@ -702,16 +702,16 @@ TEST_F(HalF28335, ACorruptOrReplayedCommandChangesNothingAndIsCounted)
     nsnt_can_frame_t corrupt = pc_command(++counter_, NSNT_CAN_COMMAND_EMERGENCY_STOP);
     corrupt.data[1] ^= 0x01u;
     pc_deliver(0u, corrupt);
-    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_F28_OPERATOR_IDLE);
+    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_CAN_OPERATOR_IDLE);
     // Replays: the very frame of an accepted arm, then an emergency stop on
     // that frame's counter.
     const nsnt_can_frame_t arm = pc_command(++counter_, NSNT_CAN_COMMAND_ARM);
     pc_deliver(0u, arm);
-    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_CAN_OPERATOR_DONE);
     pc_deliver(0u, arm);
-    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_F28_OPERATOR_IDLE) << "the same frame again";
+    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_CAN_OPERATOR_IDLE) << "the same frame again";
     pc_deliver(0u, pc_command(counter_, NSNT_CAN_COMMAND_EMERGENCY_STOP));
-    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_F28_OPERATOR_IDLE) << "a stop on a used counter";
+    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_CAN_OPERATOR_IDLE) << "a stop on a used counter";
     run_ms(5, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 1) << "still driving";
     EXPECT_EQ(g_nsnt_f28_hal.fast.latched_target, 0u);
@@ -733,7 +733,7 @@ TEST_F(HalF28335, HeartbeatLossWhileDrivingRampsToAStop)
     ASSERT_EQ(boot(), 0u);
     pc_deliver(0u, pc_frame(NSNT_CAN_MSG_HEARTBEAT_PC, ++counter_, {}));
     (void)nsnt_f28_hal_operator_step(nullptr);
-    EXPECT_EQ(g_nsnt_f28_hal.pc_state, NSNT_CAN_LINK_PC_ALIVE);
+    EXPECT_EQ(g_nsnt_f28_hal.op.pc_state, NSNT_CAN_LINK_PC_ALIVE);
     nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
     int lost_at_ms = -1;
     for (int ms = 0; ms < 1000 && lost_at_ms < 0; ms += 10) {
@@ -744,7 +744,7 @@ TEST_F(HalF28335, HeartbeatLossWhileDrivingRampsToAStop)
         }
     }
     ASSERT_GT(lost_at_ms, 0) << "LINK_LOST raised";
-    EXPECT_EQ(g_nsnt_f28_hal.pc_state, NSNT_CAN_LINK_PC_LOST);
+    EXPECT_EQ(g_nsnt_f28_hal.op.pc_state, NSNT_CAN_LINK_PC_LOST);
     EXPECT_GE(static_cast<uint32_t>(lost_at_ms) * 1000u, NSNT_CAN_LINK_HEARTBEAT_TIMEOUT_US)
         << "not before the timeout";
     fast();
@@ -761,19 +761,20 @@ TEST_F(HalF28335, HeartbeatLossAtStandstillOnlyReports)
         run_ms(10, 0.0f);
         (void)nsnt_f28_hal_operator_step(nullptr);
     }
-    EXPECT_EQ(g_nsnt_f28_hal.pc_state, NSNT_CAN_LINK_PC_LOST);
+    EXPECT_EQ(g_nsnt_f28_hal.op.pc_state, NSNT_CAN_LINK_PC_LOST);
     EXPECT_EQ(g_nsnt_f28_hal.operator_faults, 0u);
 }
 
-TEST_F(HalF28335, ParameterWritesAreCountedNotApplied)
+TEST_F(HalF28335, AParameterWriteWithoutATaskIsRefusedAndCounted)
 {
     ASSERT_EQ(boot(), 0u);
     const nsnt_can_link_parameter_t &p = nsnt_can_link_parameters[0];
     pc_deliver(0u, pc_frame(NSNT_CAN_MSG_PARAMETER_WRITE, ++counter_,
                             {{NSNT_CAN_SIG_PARAMETER_WRITE_PARAMETER_ID, p.id},
                              {NSNT_CAN_SIG_PARAMETER_WRITE_VALUE, p.min_micro}}));
-    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_F28_OPERATOR_DONE);
-    EXPECT_EQ(g_nsnt_f28_hal.parameters_ignored, 1u);
+    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_CAN_OPERATOR_REFUSED) << "nothing to apply it to";
+    EXPECT_EQ(g_nsnt_f28_hal.op.parameters_refused, 1u);
+    EXPECT_EQ(g_nsnt_f28_hal.op.parameters_applied, 0u);
 }
 
 // Re-arm through the task: refused while the camera is silent (nothing is
@@ -804,7 +805,7 @@ TEST_F(HalF28335, ReArmIsRefusedWhileTheCameraIsSilent)
         }
         nsnt_f28_hal_control_begin(now_);
         (void)nsnt_control_task_step(&task);
-        const nsnt_f28_operator_result_t r = nsnt_f28_hal_operator_step(&task);
+        const nsnt_can_operator_result_t r = nsnt_f28_hal_operator_step(&task);
         nsnt_f28_hal_control_end(now_ + 50000u);
         return r;
     };
@@ -813,19 +814,19 @@ TEST_F(HalF28335, ReArmIsRefusedWhileTheCameraIsSilent)
         (void)period();
     }
     ASSERT_TRUE(nsnt_estimator_has_fix(&task.estimator)) << "the camera poses reached the estimator";
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_STOP, &task), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_STOP, &task), NSNT_CAN_OPERATOR_DONE);
     const int silent_periods = static_cast<int>(nsnt_f28_robot_estimator.silence_timeout_s * 100.0f) + 20;
     for (int k = 0; k < silent_periods; ++k) {
         (void)period();
     }
     ASSERT_TRUE(nsnt_estimator_silent(&task.estimator, nsnt_hal_time_us()));
-    const uint32_t refused = g_nsnt_f28_hal.commands_refused;
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM, &task), NSNT_F28_OPERATOR_REFUSED);
-    EXPECT_EQ(g_nsnt_f28_hal.commands_refused, refused + 1u);
+    const uint32_t refused = g_nsnt_f28_hal.op.commands_refused;
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM, &task), NSNT_CAN_OPERATOR_REFUSED);
+    EXPECT_EQ(g_nsnt_f28_hal.op.commands_refused, refused + 1u);
     EXPECT_NE(g_nsnt_f28_hal.fast.latched_target & NSNT_TARGET_FAULT_OPERATOR_STOP, 0u) << "nothing released";
     camera();
     (void)period();
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM, &task), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM, &task), NSNT_CAN_OPERATOR_DONE);
     fast();
     EXPECT_EQ(g_nsnt_f28_hal.fast.latched_target, 0u);
 }

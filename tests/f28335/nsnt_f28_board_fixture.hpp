@@ -116,7 +116,7 @@ inline void pc_deliver(uint16_t mb, const nsnt_can_frame_t &f)
 
 // The operator's command over eCAN (the first operator mailbox), acted on by
 // the next operator step of the control-task context.
-inline nsnt_f28_operator_result_t pc_operator(uint16_t &counter, uint16_t command, nsnt_control_task_t *task = nullptr)
+inline nsnt_can_operator_result_t pc_operator(uint16_t &counter, uint16_t command, nsnt_control_task_t *task = nullptr)
 {
     pc_deliver(g_nsnt_f28_hal.cfg.operator_mailbox, pc_command(++counter, command));
     return nsnt_f28_hal_operator_step(task);
@@ -125,8 +125,8 @@ inline nsnt_f28_operator_result_t pc_operator(uint16_t &counter, uint16_t comman
 // Arm, then start: what the operator sends after boot to release the drives.
 inline void pc_arm_and_start(uint16_t &counter)
 {
-    EXPECT_EQ(pc_operator(counter, NSNT_CAN_COMMAND_ARM), NSNT_F28_OPERATOR_DONE);
-    EXPECT_EQ(pc_operator(counter, NSNT_CAN_COMMAND_START), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter, NSNT_CAN_COMMAND_ARM), NSNT_CAN_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter, NSNT_CAN_COMMAND_START), NSNT_CAN_OPERATOR_DONE);
 }
 
 // Decodes the frame waiting in transmit mailbox mb with the codec (its

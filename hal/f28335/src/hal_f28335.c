@@ -51,7 +51,8 @@ void nsnt_f28_hal_init(const nsnt_f28_hal_cfg_t *cfg, uint32_t now_cycles)
     h->can_rx_mask = nsnt_f28_can_mailbox_mask(c.camera_mailbox, c.camera_mailboxes) |
                      nsnt_f28_can_mailbox_mask(c.operator_mailbox, c.operator_mailboxes);
     nsnt_can_link_init(&h->link, c.heartbeat_timeout_us);
-    if (c.hold_until_started) {
+    nsnt_can_operator_init(&h->op, c.hold_until_started);
+    if (h->op.holding) {
         h->operator_faults = NSNT_TARGET_FAULT_NOT_ARMED;
     }
 }
@@ -197,19 +198,20 @@ static void send_frame(nsnt_f28_hal_t *h, uint16_t k, const nsnt_can_frame_t *f)
     }
 }
 
-/* Returns the NSNT_CAN_STATE_* heartbeat_dsp reports. */
-static uint16_t link_state(const nsnt_f28_hal_t *h)
+/* Returns what the operator module needs to see, read in one piece against the fast loop. */
+static nsnt_can_operator_in_t operator_inputs(const nsnt_f28_hal_t *h)
 {
-    if (h->fast.stopping) {
-        return NSNT_CAN_STATE_STOPPING;
-    }
-    if ((h->fast.latched_target & (uint16_t)~NSNT_TARGET_FAULT_NOT_ARMED) != 0u || h->fast.latched_core != 0u) {
-        return NSNT_CAN_STATE_LATCHED;
-    }
-    if ((h->operator_faults & NSNT_TARGET_FAULT_NOT_ARMED) != 0u) {
-        return h->armed ? NSNT_CAN_STATE_ARMED : NSNT_CAN_STATE_DISARMED;
-    }
-    return NSNT_CAN_STATE_RUNNING;
+    const uint16_t others = (uint16_t)~NSNT_TARGET_FAULT_NOT_ARMED;
+    nsnt_can_operator_in_t in;
+    uint16_t saved;
+    in.now_us = nsnt_hal_time_us();
+    NSNT_F28_CRITICAL_BEGIN(saved);
+    in.standstill = (int16_t)!vehicle_moving(h);
+    in.latched = (int16_t)(h->fast.latched_core != 0u || (h->fast.latched_target & others) != 0u);
+    in.pending = (int16_t)((h->operator_faults & others) != 0u || h->deadline.faults != 0u || h->core_pending != 0u);
+    in.stopping = h->fast.stopping;
+    NSNT_F28_CRITICAL_END(saved);
+    return in;
 }
 
 void nsnt_f28_hal_control_end(uint32_t now_cycles)
@@ -229,7 +231,9 @@ void nsnt_f28_hal_control_end(uint32_t now_cycles)
     }
     /* heartbeat_dsp and telemetry_board every 100 ms (docs/can.md). */
     if (h->control_periods % NSNT_F28_SLOW_PERIODS == 0u) {
-        if (nsnt_can_link_build_heartbeat(&h->link, link_state(h), nsnt_hal_time_us(), &f).error == NSNT_CAN_OK) {
+        const nsnt_can_operator_in_t in = operator_inputs(h);
+        if (nsnt_can_link_build_heartbeat(&h->link, nsnt_can_operator_state(&h->op, &in), in.now_us, &f).error ==
+            NSNT_CAN_OK) {
             send_frame(h, NSNT_F28_TX_HEARTBEAT, &f);
         }
         if (h->telemetry != NULL &&
@@ -291,7 +295,7 @@ void nsnt_f28_hal_rearm(void)
     NSNT_F28_CRITICAL_BEGIN(saved);
     h->core_pending = 0u;
     /* The operator's stops and the lost link clear; not being started does
-     * not: only start clears it (nsnt_f28_hal_operator_step). */
+     * not: only a start releases it (nsnt/can/operator.h). */
     h->operator_faults = (uint16_t)(h->operator_faults & NSNT_TARGET_FAULT_NOT_ARMED);
     h->setpoint_right_radps = 0.0f;
     h->setpoint_left_radps = 0.0f;
@@ -361,95 +365,41 @@ static void feed_link(nsnt_f28_hal_t *h)
     feed_queue(h, &h->operator_rx, still);
 }
 
-/* Raises target fault bit for the fast loop's next tick (latched there by the policy). */
-static void raise_operator_fault(nsnt_f28_hal_t *h, uint16_t bit)
+/* Does what the operator module decided, in its order: raise, release, re-arm. */
+static void apply_operator(nsnt_f28_hal_t *h, const nsnt_can_operator_out_t *out)
 {
     uint16_t saved;
     NSNT_F28_CRITICAL_BEGIN(saved);
-    h->operator_faults = (uint16_t)(h->operator_faults | bit);
+    h->operator_faults = (uint16_t)(h->operator_faults | out->raise_faults);
+    if (out->release_hold) {
+        /* Nothing else is latched (the module checked): only NOT_ARMED goes,
+         * and the setpoints the live task has just written stand. */
+        h->operator_faults = (uint16_t)(h->operator_faults & (uint16_t)~NSNT_TARGET_FAULT_NOT_ARMED);
+        nsnt_fast_loop_rearm(&h->fast);
+    }
     NSNT_F28_CRITICAL_END(saved);
-}
-
-/* Returns 1 when the fast loop holds no latch but NOT_ARMED and no other fault waits. */
-static int16_t only_not_armed_latched(const nsnt_f28_hal_t *h)
-{
-    uint16_t saved;
-    int16_t clean;
-    NSNT_F28_CRITICAL_BEGIN(saved);
-    clean = (int16_t)(h->fast.latched_core == 0u &&
-                      (h->fast.latched_target & (uint16_t)~NSNT_TARGET_FAULT_NOT_ARMED) == 0u &&
-                      (h->operator_faults & (uint16_t)~NSNT_TARGET_FAULT_NOT_ARMED) == 0u && h->deadline.faults == 0u &&
-                      h->core_pending == 0u);
-    NSNT_F28_CRITICAL_END(saved);
-    return clean;
-}
-
-/* Acts on one operator command; returns what came of it. */
-static nsnt_f28_operator_result_t act(nsnt_f28_hal_t *h, nsnt_control_task_t *task, const nsnt_can_link_command_t *cmd)
-{
-    switch (cmd->kind) {
-    case NSNT_CAN_LINK_CMD_EMERGENCY_STOP:
-        raise_operator_fault(h, NSNT_TARGET_FAULT_OPERATOR_ESTOP);
-        return NSNT_F28_OPERATOR_DONE;
-    case NSNT_CAN_LINK_CMD_STOP:
-        raise_operator_fault(h, NSNT_TARGET_FAULT_OPERATOR_STOP);
-        return NSNT_F28_OPERATOR_DONE;
-    case NSNT_CAN_LINK_CMD_REARM:
-        /* The task first: while the camera is silent it refuses, and the
-         * drives then stay latched too. */
-        if (task != NULL && nsnt_control_task_rearm(task) != NSNT_OK) {
-            return NSNT_F28_OPERATOR_REFUSED;
-        }
+    if (out->rearm) {
         nsnt_f28_hal_rearm();
-        return NSNT_F28_OPERATOR_DONE;
-    case NSNT_CAN_LINK_CMD_ARM:
-        h->armed = 1;
-        return NSNT_F28_OPERATOR_DONE;
-    case NSNT_CAN_LINK_CMD_START:
-        if (!h->armed || !only_not_armed_latched(h)) {
-            return NSNT_F28_OPERATOR_REFUSED;
-        }
-        /* The task's reference runs from its own period counter: start
-         * releases the drives at the next period; start_at_us is recorded
-         * for the operator, not yet used to align the reference. */
-        h->started = 1;
-        h->trajectory_id = cmd->trajectory_id;
-        h->start_at_us = cmd->start_at_us;
-        {
-            uint16_t saved;
-            NSNT_F28_CRITICAL_BEGIN(saved);
-            h->operator_faults = (uint16_t)(h->operator_faults & (uint16_t)~NSNT_TARGET_FAULT_NOT_ARMED);
-            NSNT_F28_CRITICAL_END(saved);
-        }
-        nsnt_f28_hal_rearm();
-        return NSNT_F28_OPERATOR_DONE;
-    case NSNT_CAN_LINK_CMD_PARAMETER:
-        /* Applying a parameter means re-initialising the task at standstill
-         * with a changed configuration: not done on this board yet (docs/can.md). */
-        ++h->parameters_ignored;
-        return NSNT_F28_OPERATOR_DONE;
-    default:
-        return NSNT_F28_OPERATOR_REFUSED;
     }
 }
 
-nsnt_f28_operator_result_t nsnt_f28_hal_operator_step(nsnt_control_task_t *task)
+nsnt_can_operator_result_t nsnt_f28_hal_operator_step(nsnt_control_task_t *task)
 {
     nsnt_f28_hal_t *h = &g_nsnt_f28_hal;
-    nsnt_f28_operator_result_t result = NSNT_F28_OPERATOR_IDLE;
-    nsnt_can_link_command_t cmd;
+    nsnt_can_operator_result_t result = NSNT_CAN_OPERATOR_IDLE;
+    nsnt_can_operator_in_t in;
+    nsnt_can_operator_out_t out;
     feed_link(h);
-    h->pc_state = nsnt_can_link_tick(&h->link, nsnt_hal_time_us());
-    if (h->pc_state == NSNT_CAN_LINK_PC_LOST && !standstill(h)) {
-        raise_operator_fault(h, NSNT_TARGET_FAULT_LINK_LOST);
-    }
-    while (nsnt_can_link_pop_command(&h->link, &cmd) == NSNT_OK) {
-        result = act(h, task, &cmd);
-        if (result == NSNT_F28_OPERATOR_REFUSED) {
-            ++h->commands_refused;
-        } else {
-            ++h->commands_taken;
+    in = operator_inputs(h);
+    out = nsnt_can_operator_tick(&h->op, &h->link, task, &in);
+    apply_operator(h, &out);
+    for (;;) {
+        in = operator_inputs(h);
+        if (!nsnt_can_operator_command(&h->op, &h->link, task, &in, &out)) {
+            break;
         }
+        apply_operator(h, &out);
+        result = out.result;
     }
     return result;
 }

@@ -30,7 +30,7 @@ add_executable(nsnt_f28335
   ${F28}/src/ssi_spi.c ${F28}/src/pwm.c ${F28}/src/ecan.c ${F28}/src/can_queue.c ${F28}/src/stack_use.c ${F28}/src/hal_f28335.c
   ${F28}/src/board.c
   ${NSNT_ROOT}/hal/can/codec/src/codec.c ${NSNT_ROOT}/hal/can/codec/src/messages.c
-  ${NSNT_ROOT}/hal/can/link/src/link.c ${NSNT_ROOT}/hal/can/link/src/parameters.c
+  ${NSNT_ROOT}/hal/can/link/src/link.c ${NSNT_ROOT}/hal/can/link/src/operator.c ${NSNT_ROOT}/hal/can/link/src/parameters.c
   robot_config.c ${robot_dir}/nsnt_f28_robot_scenario.c regs_placed.c main_f28335.c codestart.asm)
 target_include_directories(nsnt_f28335 PRIVATE ${NSNT_ROOT}/firmware/include ${F28}/include
                            ${NSNT_ROOT}/hal/can/codec/include ${NSNT_ROOT}/hal/can/link/include ${robot_dir})

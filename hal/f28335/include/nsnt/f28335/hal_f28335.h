@@ -30,6 +30,7 @@
 #include <stdint.h>
 
 #include "nsnt/can/link.h"
+#include "nsnt/can/operator.h"
 #include "nsnt/control_task.h"
 #include "nsnt/f28335/can_queue.h"
 #include "nsnt/f28335/deadline.h"
@@ -125,23 +126,16 @@ typedef struct {
     nsnt_f28_perf_t perf_fast; /* one fast-loop run */
     nsnt_f28_can_queue_t camera_rx;
     nsnt_f28_can_queue_t operator_rx;
-    nsnt_can_link_t link;        /* the PC link (nsnt/can/link.h), fed and popped in the control-task context */
-    uint16_t operator_faults;    /* NSNT_TARGET_FAULT_* the task context raised; each fast tick passes them on */
-    int16_t armed;               /* 1 after arm */
-    int16_t started;             /* 1 after start while armed */
-    uint16_t trajectory_id;      /* of the last accepted start */
-    uint32_t start_at_us;        /* of the last accepted start (DSP clock); the reference begins at the next period */
-    uint32_t commands_taken;     /* operator commands acted on */
-    uint32_t commands_refused;   /* start without arm or with another fault latched; re-arm the task refused */
-    uint32_t parameters_ignored; /* parameter writes the link accepted but the backend does not apply */
-    nsnt_can_link_pc_state_t pc_state; /* the PC heartbeat at the last operator step */
-    uint32_t can_lost;                 /* receive mailboxes overwritten before read */
-    uint32_t can_rx_mask;              /* CANRMP bits of the camera and operator mailboxes */
-    uint32_t can_rx_pass_limit;        /* receive interrupts that left at the pass limit, frames still pending */
-    uint16_t core_pending;             /* NSNT_FAULT_* reported since the last fast step */
-    uint32_t telemetry_sent;           /* telemetry frames queued */
-    uint32_t telemetry_busy;           /* telemetry frames dropped (mailbox still busy, or not built) */
-    uint32_t control_periods;          /* control steps closed (the 100 ms frames go every NSNT_F28_SLOW_PERIODS) */
+    nsnt_can_link_t link;       /* the PC link (nsnt/can/link.h), fed and popped in the control-task context */
+    nsnt_can_operator_t op;     /* arm, start, hold, the commands' counts, the PC heartbeat (nsnt/can/operator.h) */
+    uint16_t operator_faults;   /* NSNT_TARGET_FAULT_* the task context raised; each fast tick passes them on */
+    uint32_t can_lost;          /* receive mailboxes overwritten before read */
+    uint32_t can_rx_mask;       /* CANRMP bits of the camera and operator mailboxes */
+    uint32_t can_rx_pass_limit; /* receive interrupts that left at the pass limit, frames still pending */
+    uint16_t core_pending;      /* NSNT_FAULT_* reported since the last fast step */
+    uint32_t telemetry_sent;    /* telemetry frames queued */
+    uint32_t telemetry_busy;    /* telemetry frames dropped (mailbox still busy, or not built) */
+    uint32_t control_periods;   /* control steps closed (the 100 ms frames go every NSNT_F28_SLOW_PERIODS) */
     const nsnt_telemetry_t *telemetry; /* the task's record last published (the board frame's camera counts) */
     uint32_t fast_ticks;
     uint32_t watchdog_fast_clears;       /* fast ticks that wrote key 0xAA during a latched stop */
@@ -216,26 +210,19 @@ void nsnt_f28_hal_illegal_trap(void);
  * first reading. */
 void nsnt_f28_hal_set_stack(const volatile uint16_t *base, const volatile uint16_t *end);
 
-/* What nsnt_f28_hal_operator_step() did with the commands of one period. */
-typedef enum {
-    NSNT_F28_OPERATOR_IDLE = 0,   /* no command */
-    NSNT_F28_OPERATOR_DONE = 1,   /* the last command was acted on */
-    NSNT_F28_OPERATOR_REFUSED = 2 /* the last command was refused (commands_refused) */
-} nsnt_f28_operator_result_t;
-
 /* Once per control period, in the control-task context after
  * nsnt_control_task_step(task) (task may be NULL on a host test that runs no
- * task): feeds the received frames to the link, ticks the PC heartbeat, and
- * acts on the operator's commands: emergency stop latches
- * NSNT_TARGET_FAULT_OPERATOR_ESTOP (cut), stop latches
- * NSNT_TARGET_FAULT_OPERATOR_STOP (ramp, cut), re-arm calls
- * nsnt_control_task_rearm() then nsnt_f28_hal_rearm() (refused, nothing
- * cleared, while the task refuses: the camera is still silent), arm then
- * start clears NSNT_TARGET_FAULT_NOT_ARMED when no other fault is latched.
- * A heartbeat LOST while the vehicle moves latches NSNT_TARGET_FAULT_LINK_LOST
- * (ramp, cut). Parameter writes are counted (parameters_ignored), not
- * applied (docs/can.md). Returns the result of the last command. */
-nsnt_f28_operator_result_t nsnt_f28_hal_operator_step(nsnt_control_task_t *task);
+ * task): feeds the received frames to the link, then runs the operator
+ * module (nsnt/can/operator.h) on what the backend sees and applies what it
+ * decides: the target faults it raises (OPERATOR_ESTOP: cut; OPERATOR_STOP
+ * and LINK_LOST, a PC heartbeat lost while the vehicle moves: ramp, cut),
+ * its release of the NOT_ARMED hold (at the period the task reaches the
+ * start's start_at_us; at once without a task), and its re-arm
+ * (nsnt_f28_hal_rearm, after nsnt_control_task_rearm). Parameter writes are
+ * applied to task at standstill (nsnt_control_task_tune) and counted in
+ * op.parameters_applied / op.parameters_refused (docs/can.md). Returns the
+ * result of the period's last command. */
+nsnt_can_operator_result_t nsnt_f28_hal_operator_step(nsnt_control_task_t *task);
 
 /* Returns the joint angle [rad] in (-pi, pi] of a reading with zero offset
  * zero_counts on a 2^bits-count encoder. */

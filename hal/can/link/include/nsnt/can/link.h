@@ -21,6 +21,7 @@
 #include <stdint.h>
 
 #include "nsnt/can/codec.h"
+#include "nsnt/control_task.h"
 #include "nsnt/status.h"
 #include "nsnt/telemetry.h"
 #include "nsnt/types.h"
@@ -74,11 +75,13 @@ typedef struct {
     float value;            /* PARAMETER: in the parameter's unit */
 } nsnt_can_link_command_t;
 
-/* A parameter the PC may write: its id on the bus, its scenario key, its bounds. */
+/* A parameter the PC may write: its id on the bus, its scenario key, its
+ * bounds, and the core's tunable it changes (nsnt_control_task_tune). */
 typedef struct {
     uint16_t id;
     const char *name; /* the scenario key (docs/scenarios.md) */
     const char *unit;
+    nsnt_tunable_t tunable;
     int32_t min_micro; /* the bounds, inclusive, in 1e-6 of unit (parameter_write.value's raw unit) */
     int32_t max_micro;
 } nsnt_can_link_parameter_t;
