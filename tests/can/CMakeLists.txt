@@ -1,6 +1,7 @@
 # The CAN message set (hal/can/nsnt.dbc) and its firmware codec (hal/can/codec):
 #  - can.codec_*: round trips and every refusal (GoogleTest, the C codec alone);
 #  - can.link_*: the DSP side of the link (hal/can/link) fed with codec frames;
+#  - can.operator.*: the operator state machine (hal/can/link) driving a control task;
 #  - can.generated_match_dbc: the codec's table, its header and docs/can.md's
 #    frame table are what tools/nsnt_can_gen.py makes from the DBC;
 #  - can.cantools_cross_check: cantools (an independent DBC implementation)
@@ -15,6 +16,12 @@ add_executable(can_link_test link_test.cpp)
 target_link_libraries(can_link_test PRIVATE nsnt_can_link GTest::gtest_main)
 nsnt_host_warnings(can_link_test)
 gtest_discover_tests(can_link_test TEST_PREFIX can.link. PROPERTIES LABELS can)
+
+# The operator state machine with a control task behind the host HAL.
+add_executable(can_operator_test operator_test.cpp)
+target_link_libraries(can_operator_test PRIVATE nsnt_can_link nsnt_hal_host nsnt_ea_config GTest::gtest_main)
+nsnt_host_warnings(can_operator_test)
+gtest_discover_tests(can_operator_test TEST_PREFIX can.operator. PROPERTIES LABELS can)
 
 # The codec over stdin/stdout (JSON lines), for the Python cross-check.
 add_executable(nsnt-can-codec-io nsnt_can_codec_io.cpp)

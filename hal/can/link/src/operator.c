@@ -67,8 +67,8 @@ static nsnt_can_operator_result_t start(nsnt_can_operator_t *op, nsnt_control_ta
                                         const nsnt_can_link_command_t *cmd, const nsnt_can_operator_in_t *in,
                                         nsnt_can_operator_out_t *out)
 {
-    if (!op->armed || !clean(in) || (task != NULL && nsnt_control_task_start(task, cmd->start_at_us) !=
-                                                         NSNT_TASK_START_TAKEN)) {
+    if (!op->armed || !clean(in) ||
+        (task != NULL && nsnt_control_task_start(task, cmd->start_at_us) != NSNT_TASK_START_TAKEN)) {
         ++op->starts_refused;
         return NSNT_CAN_OPERATOR_REFUSED;
     }

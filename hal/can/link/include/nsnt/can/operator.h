@@ -64,12 +64,12 @@ typedef struct {
 } nsnt_can_operator_out_t;
 
 typedef struct {
-    int16_t holding;        /* 1: the backend raises NOT_ARMED (drives cut) until a start releases it */
-    int16_t armed;          /* 1 after arm */
-    int16_t start_pending;  /* 1: a start waits for the task to reach its t = 0 */
-    int16_t started;        /* 1 once a start released the hold (or took effect without one) */
-    uint16_t trajectory_id; /* of the last start taken */
-    uint32_t start_at_us;   /* of the last start taken: the DSP clock of the reference's t = 0 */
+    int16_t holding;                   /* 1: the backend raises NOT_ARMED (drives cut) until a start releases it */
+    int16_t armed;                     /* 1 after arm */
+    int16_t start_pending;             /* 1: a start waits for the task to reach its t = 0 */
+    int16_t started;                   /* 1 once a start released the hold (or took effect without one) */
+    uint16_t trajectory_id;            /* of the last start taken */
+    uint32_t start_at_us;              /* of the last start taken: the DSP clock of the reference's t = 0 */
     nsnt_can_link_pc_state_t pc_state; /* the PC heartbeat at the last tick */
     uint32_t commands_taken;
     uint32_t commands_refused;   /* every refusal below included */
