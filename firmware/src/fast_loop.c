@@ -24,6 +24,7 @@ const nsnt_fault_policy_row_t nsnt_fault_policy[] = {
     {NSNT_FAULT_SOURCE_TARGET, NSNT_TARGET_FAULT_OPERATOR_STOP, NSNT_REACT_RAMP_CUT},
     {NSNT_FAULT_SOURCE_TARGET, NSNT_TARGET_FAULT_LINK_LOST, NSNT_REACT_RAMP_CUT},
     {NSNT_FAULT_SOURCE_TARGET, NSNT_TARGET_FAULT_NOT_ARMED, NSNT_REACT_CUT},
+    {NSNT_FAULT_SOURCE_TARGET, NSNT_TARGET_FAULT_DRIVE_FAULT, NSNT_REACT_CUT},
 };
 
 const uint16_t nsnt_fault_policy_rows = (uint16_t)(sizeof nsnt_fault_policy / sizeof nsnt_fault_policy[0]);
@@ -37,6 +38,21 @@ nsnt_fault_reaction_t nsnt_fault_reaction(nsnt_fault_source_t source, uint16_t b
         }
     }
     return NSNT_REACT_RAMP_CUT;
+}
+
+uint16_t nsnt_fault_latching(nsnt_fault_source_t source, uint16_t bits)
+{
+    uint16_t latching = 0u;
+    uint16_t bit;
+    for (bit = 1u; bit != 0u; bit = (uint16_t)(bit << 1u)) {
+        if ((bits & bit) != 0u) {
+            const nsnt_fault_reaction_t r = nsnt_fault_reaction(source, bit);
+            if (r == NSNT_REACT_RAMP_CUT || r == NSNT_REACT_CUT) {
+                latching = (uint16_t)(latching | bit);
+            }
+        }
+    }
+    return latching;
 }
 
 float nsnt_stop_ramp_factor(uint32_t elapsed_steps, float dt_s, float ramp_s)

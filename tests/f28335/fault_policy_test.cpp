@@ -3,7 +3,8 @@
 // each target fault raised by its own path (an overlong control step, a
 // stuck task, an overlong fast-loop run, a watchdog reset or a clock failure
 // at start-up, an unused interrupt vector, the illegal-instruction trap, the
-// operator's stops over eCAN, a lost PC heartbeat, no start since boot), the outputs read back from the
+// operator's stops over eCAN, a lost PC heartbeat, no start since boot, a
+// drive's fault line tripping the ePWMs), the outputs read back from the
 // ePWM and GPIO registers, and the operator's re-arm over eCAN.
 #include <cmath>
 
@@ -98,10 +99,18 @@ public:
         case NSNT_TARGET_FAULT_NOT_ARMED:
             boot(true, false, false);
             break;
+        case NSNT_TARGET_FAULT_DRIVE_FAULT:
+            // A drive pulls the fault line (TZ1) low: the ePWMs' one-shot
+            // trips latch in hardware, played here on the RAM registers.
+            nsnt_f28_gpio_data_regs.GPADAT &= ~(1u << NSNT_F28_PIN_DRIVE_FAULT);
+            nsnt_f28_epwm1_regs.TZFLG = static_cast<uint16_t>(NSNT_F28_TZ_OST | NSNT_F28_TZ_INT);
+            nsnt_f28_epwm2_regs.TZFLG = static_cast<uint16_t>(NSNT_F28_TZ_OST | NSNT_F28_TZ_INT);
+            break;
         default:
             ADD_FAILURE() << "no path raises target fault 0x" << std::hex << bit;
         }
-        EXPECT_NE((g_nsnt_f28_hal.deadline.faults | g_nsnt_f28_hal.operator_faults) & bit, 0u)
+        const uint16_t tripped = nsnt_f28_pwm_tripped(&nsnt_f28_epwm1_regs) ? NSNT_F28_FAULT_DRIVE : 0u;
+        EXPECT_NE((g_nsnt_f28_hal.deadline.faults | g_nsnt_f28_hal.operator_faults | tripped) & bit, 0u)
             << "raised through the backend's path";
     }
     nsnt_fast_loop_out_t tick() override
@@ -126,7 +135,11 @@ public:
     // The operator's re-arm over eCAN; after a boot, arm and start too.
     void rearm() override
     {
+        // A tripped drive has recovered: it lets its fault line go high.
+        nsnt_f28_gpio_data_regs.GPADAT |= 1u << NSNT_F28_PIN_DRIVE_FAULT;
         (void)pc_operator(counter_, NSNT_CAN_COMMAND_REARM);
+        trip_clear_takes_effect(nsnt_f28_epwm1_regs);
+        trip_clear_takes_effect(nsnt_f28_epwm2_regs);
         if ((g_nsnt_f28_hal.operator_faults & NSNT_TARGET_FAULT_NOT_ARMED) != 0u) {
             (void)pc_operator(counter_, NSNT_CAN_COMMAND_ARM);
             (void)pc_operator(counter_, NSNT_CAN_COMMAND_START);
@@ -136,6 +149,13 @@ public:
     float stop_ramp_s() const override { return nsnt_f28_robot_hal.stop_ramp_s; }
 
 private:
+    // Plays TZCLR's write-1-to-clear on a RAM register block.
+    static void trip_clear_takes_effect(volatile nsnt_f28_epwm_regs_t &pwm)
+    {
+        pwm.TZFLG = static_cast<uint16_t>(pwm.TZFLG & ~pwm.TZCLR);
+        pwm.TZCLR = 0u;
+    }
+
     // A device reset (every register back to its test power-on state), then
     // the start-up, and the operator's arm and start when started.
     void boot(bool clock_locks, bool after_watchdog_reset, bool started = true)

@@ -628,6 +628,72 @@ TEST(RobotConfig, PassesTheCoreChecksAndFitsTheBoard)
     EXPECT_EQ(h.cycles_per_us, 150u);
 }
 
+// --- The drives' fault line: GPIO12 = TZ1 trips both ePWMs ---
+
+// Expected values from TI: GPIO12's 2-bit fields are bits 25:24 of GPAMUX1
+// and GPAQSEL1 (DSP2833x_Gpio.h GPA1_BITS / GPAQSEL1 bits), mux 1 is TZ1
+// (SPRS439 GPIO MUX table; C2000Ware InitTzGpio), qualification 11b is
+// asynchronous, GPAPUD bit 12 = 0 enables the pull-up (SPRUFB0 GPIO);
+// TZSEL OSHT1 is bit 8, TZCTL TZA = TZB = 10b (forced low) is 0x000A (SPRUG04).
+TEST_F(HalF28335, StartUpWiresTheDrivesFaultLineToBothTripZones)
+{
+    ASSERT_EQ(boot(), 0u);
+    EXPECT_EQ(nsnt_f28_gpio_ctrl_regs.GPAMUX1 & 0x03000000u, 0x01000000u) << "GPIO12 = TZ1";
+    EXPECT_EQ(nsnt_f28_gpio_ctrl_regs.GPAQSEL1 & 0x03000000u, 0x03000000u) << "asynchronous";
+    EXPECT_EQ(nsnt_f28_gpio_ctrl_regs.GPAPUD & 0x00001000u, 0u) << "pull-up on: the line is open drain";
+    EXPECT_EQ(nsnt_f28_gpio_ctrl_regs.GPADIR & 0x00001000u, 0u) << "an input";
+    for (volatile nsnt_f28_epwm_regs_t *pwm : {&nsnt_f28_epwm1_regs, &nsnt_f28_epwm2_regs}) {
+        EXPECT_EQ(pwm->TZSEL, 0x0100u) << "one-shot trip from TZ1";
+        EXPECT_EQ(pwm->TZCTL, 0x000Au) << "both outputs forced low";
+        EXPECT_EQ(pwm->TZEINT, 0u);
+    }
+    EXPECT_EALLOW_BALANCED();
+}
+
+// Plays a drive pulling the fault line low: both one-shot trips latch.
+static void drive_fault_line(bool low)
+{
+    if (low) {
+        nsnt_f28_gpio_data_regs.GPADAT &= ~(1u << NSNT_F28_PIN_DRIVE_FAULT);
+        nsnt_f28_epwm1_regs.TZFLG = NSNT_F28_TZ_OST | NSNT_F28_TZ_INT;
+        nsnt_f28_epwm2_regs.TZFLG = NSNT_F28_TZ_OST | NSNT_F28_TZ_INT;
+    } else {
+        nsnt_f28_gpio_data_regs.GPADAT |= 1u << NSNT_F28_PIN_DRIVE_FAULT;
+    }
+}
+
+TEST_F(HalF28335, ADriveFaultCutsAtOnceAndReArmClearsTheTripOnlyOnceTheLineIsHigh)
+{
+    ASSERT_EQ(boot(), 0u);
+    nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
+    run_ms(5, 0.0f);
+    ASSERT_EQ(g_nsnt_f28_hal.drives_enabled, 1);
+    drive_fault_line(true);
+    fast();
+    EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 0) << "cut at the next fast tick";
+    EXPECT_NE(g_nsnt_f28_hal.fast.latched_target & NSNT_TARGET_FAULT_DRIVE_FAULT, 0u);
+    EXPECT_EQ(g_nsnt_f28_hal.fast.stopping, 0) << "no ramp: the hardware has forced the outputs low";
+    // Re-arm while the drive still pulls the line low: the trip stays.
+    nsnt_f28_epwm1_regs.TZCLR = 0u;
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM), NSNT_CAN_OPERATOR_DONE);
+    EXPECT_EQ(nsnt_f28_epwm1_regs.TZCLR, 0u) << "not cleared under an active line";
+    nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
+    run_ms(5, 0.0f);
+    EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 0) << "latched again";
+    // The drive lets go: the next re-arm clears both trips and drives again.
+    drive_fault_line(false);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM), NSNT_CAN_OPERATOR_DONE);
+    for (volatile nsnt_f28_epwm_regs_t *pwm : {&nsnt_f28_epwm1_regs, &nsnt_f28_epwm2_regs}) {
+        EXPECT_EQ(pwm->TZCLR, NSNT_F28_TZ_OST | NSNT_F28_TZ_INT) << "write 1 to clear OST and INT";
+        pwm->TZFLG = static_cast<uint16_t>(pwm->TZFLG & ~pwm->TZCLR); // what the hardware does
+    }
+    nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
+    run_ms(2, 0.0f);
+    EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 1);
+    EXPECT_EQ(g_nsnt_f28_hal.fast.latched_target, 0u);
+    EXPECT_EALLOW_BALANCED();
+}
+
 // --- Operator commands over eCAN, acted on in the control-task context ---
 
 TEST_F(HalF28335, AfterBootTheDrivesStayCutUntilArmAndStart)
@@ -775,6 +841,61 @@ TEST_F(HalF28335, AParameterWriteWithoutATaskIsRefusedAndCounted)
     EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_CAN_OPERATOR_REFUSED) << "nothing to apply it to";
     EXPECT_EQ(g_nsnt_f28_hal.op.parameters_refused, 1u);
     EXPECT_EQ(g_nsnt_f28_hal.op.parameters_applied, 0u);
+}
+
+// Start through the task: the hold stays until the period the task reaches
+// start_at_us, and is released in that period's operator step.
+TEST_F(HalF28335, StartReleasesTheDrivesAtThePeriodOfStartAtUs)
+{
+    ASSERT_EQ(boot(false), 0u);
+    static nsnt_control_task_t task;
+    ASSERT_EQ(nsnt_control_task_init(&task, &nsnt_f28_robot_controller).status, NSNT_OK);
+    auto period = [&]() {
+        run_ms(10, 0.0f);
+        (void)nsnt_control_task_step(&task);
+        return nsnt_f28_hal_operator_step(&task);
+    };
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_ARM, &task), NSNT_CAN_OPERATOR_DONE);
+    const uint32_t start_at_us = nsnt_hal_time_us() + 37000u; // 3.7 periods ahead
+    pc_deliver(0u, pc_command(++counter_, NSNT_CAN_COMMAND_START, 9u, start_at_us));
+    EXPECT_EQ(nsnt_f28_hal_operator_step(&task), NSNT_CAN_OPERATOR_DONE);
+    int released_after = -1;
+    for (int k = 1; k <= 6 && released_after < 0; ++k) {
+        (void)period();
+        if ((g_nsnt_f28_hal.operator_faults & NSNT_TARGET_FAULT_NOT_ARMED) == 0u) {
+            released_after = k;
+            EXPECT_GE(nsnt_hal_time_us(), start_at_us) << "not before start_at_us";
+            EXPECT_EQ(task.telemetry.step, 0u) << "that period ran the reference at t = 0 (3 ms after it)";
+        } else {
+            EXPECT_LT(nsnt_hal_time_us(), start_at_us) << "held while start_at_us is ahead, period " << k;
+            EXPECT_EQ(nsnt_control_task_started(&task), 0);
+        }
+    }
+    EXPECT_EQ(released_after, 4) << "the first period at or after start_at_us";
+    nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
+    run_ms(2, 0.0f);
+    EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 1);
+    EXPECT_EQ(g_nsnt_f28_hal.op.trajectory_id, 9u);
+}
+
+// A parameter write over eCAN reaches the task at standstill.
+TEST_F(HalF28335, AParameterWriteAtStandstillTunesTheTask)
+{
+    ASSERT_EQ(boot(), 0u);
+    static nsnt_control_task_t task;
+    ASSERT_EQ(nsnt_control_task_init(&task, &nsnt_f28_robot_controller).status, NSNT_OK);
+    ASSERT_EQ(task.cfg.outer.law, NSNT_LAW_SAMSON);
+    const nsnt_can_link_parameter_t *xi = nsnt_can_link_parameter(2u);
+    ASSERT_NE(xi, nullptr);
+    ASSERT_EQ(xi->tunable, NSNT_TUNE_OUTER_XI);
+    run_ms(10, 0.0f);
+    pc_deliver(0u, pc_frame(NSNT_CAN_MSG_PARAMETER_WRITE, ++counter_,
+                            {{NSNT_CAN_SIG_PARAMETER_WRITE_PARAMETER_ID, xi->id},
+                             {NSNT_CAN_SIG_PARAMETER_WRITE_VALUE, 1500000}}));
+    EXPECT_EQ(nsnt_f28_hal_operator_step(&task), NSNT_CAN_OPERATOR_DONE);
+    EXPECT_FLOAT_EQ(task.cfg.outer.samson.xi, 1.5f);
+    EXPECT_EQ(g_nsnt_f28_hal.op.parameters_applied, 1u);
+    EXPECT_EQ(g_nsnt_f28_hal.op.parameters_refused, 0u);
 }
 
 // Re-arm through the task: refused while the camera is silent (nothing is

@@ -227,6 +227,7 @@ TEST(RegsLayout, GpioAddresses)
 {
     using C = nsnt_f28_gpio_ctrl_regs_t;
     EXPECT_EQ(AT(kGpioCtrl, C, GPACTRL), 0x6F80u);
+    EXPECT_EQ(AT(kGpioCtrl, C, GPAQSEL1), 0x6F82u); // SPRS439 Table 8-17
     EXPECT_EQ(AT(kGpioCtrl, C, GPAMUX1), 0x6F86u);
     EXPECT_EQ(AT(kGpioCtrl, C, GPAMUX2), 0x6F88u);
     EXPECT_EQ(AT(kGpioCtrl, C, GPADIR), 0x6F8Au);

@@ -173,8 +173,7 @@ TEST_F(TaskStart, ARefusedTuningChangesNothing)
     const nsnt_controller_cfg_t before = task_.cfg;
     EXPECT_EQ(nsnt_control_task_tune(&task_, NSNT_TUNE_OUTER_K0, -1.0f), NSNT_TUNE_NOT_ADMISSIBLE);
     EXPECT_EQ(nsnt_control_task_tune(&task_, NSNT_TUNE_OUTER_XI, NAN), NSNT_TUNE_NOT_ADMISSIBLE);
-    EXPECT_EQ(nsnt_control_task_tune(&task_, static_cast<nsnt_tunable_t>(NSNT_TUNABLE_COUNT), 1.0f),
-              NSNT_TUNE_UNKNOWN);
+    EXPECT_EQ(nsnt_control_task_tune(&task_, static_cast<nsnt_tunable_t>(NSNT_TUNABLE_COUNT), 1.0f), NSNT_TUNE_UNKNOWN);
     EXPECT_EQ(nsnt_control_task_tune(&task_, NSNT_TUNE_ESTIMATOR_GAIN_POSITION, 0.5f), NSNT_TUNE_NOT_IN_USE)
         << "no estimator";
     EXPECT_EQ(nsnt_control_task_tune(nullptr, NSNT_TUNE_OUTER_K0, 1.0f), NSNT_TUNE_NOT_INITIALISED);

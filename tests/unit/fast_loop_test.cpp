@@ -92,7 +92,7 @@ bool bit_of(const std::string &cell, nsnt_fault_source_t &source, uint16_t &bit)
         {"UNEXPECTED_ISR", NSNT_TARGET_FAULT_UNEXPECTED_ISR}, {"CLOCK", NSNT_TARGET_FAULT_CLOCK},
         {"ILLEGAL_INSTR", NSNT_TARGET_FAULT_ILLEGAL_INSTR},   {"OPERATOR_ESTOP", NSNT_TARGET_FAULT_OPERATOR_ESTOP},
         {"OPERATOR_STOP", NSNT_TARGET_FAULT_OPERATOR_STOP},   {"LINK_LOST", NSNT_TARGET_FAULT_LINK_LOST},
-        {"NOT_ARMED", NSNT_TARGET_FAULT_NOT_ARMED},
+        {"NOT_ARMED", NSNT_TARGET_FAULT_NOT_ARMED},           {"DRIVE_FAULT", NSNT_TARGET_FAULT_DRIVE_FAULT},
     };
     const std::size_t open = cell.find('`');
     const std::size_t close = open == std::string::npos ? open : cell.find('`', open + 1);
@@ -295,4 +295,17 @@ TEST(FastLoop, CheckNamesABadRampOrBadGains)
     c = cfg();
     c.pi.kp_V_per_radps = -1.0f;
     EXPECT_EQ(nsnt_fast_loop_check(&c).status, NSNT_ERR_WHEEL_PI);
+}
+
+TEST(FaultPolicy, OnlyTheFaultsThatLatchAStopAreLatching)
+{
+    EXPECT_EQ(nsnt_fault_latching(NSNT_FAULT_SOURCE_CORE, NSNT_FAULT_SENSOR | NSNT_FAULT_NONFINITE_CMD),
+              NSNT_FAULT_NONFINITE_CMD)
+        << "a lost reading zeroes its period only";
+    EXPECT_EQ(nsnt_fault_latching(NSNT_FAULT_SOURCE_CORE, NSNT_FAULT_CAMERA_SILENT), 0u) << "held by the task";
+    EXPECT_EQ(
+        nsnt_fault_latching(NSNT_FAULT_SOURCE_TARGET, NSNT_TARGET_FAULT_DRIVE_FAULT | NSNT_TARGET_FAULT_LINK_LOST),
+        NSNT_TARGET_FAULT_DRIVE_FAULT | NSNT_TARGET_FAULT_LINK_LOST);
+    EXPECT_EQ(nsnt_fault_latching(NSNT_FAULT_SOURCE_CORE, 0x8000u), 0x8000u) << "an unknown fault stops the vehicle";
+    EXPECT_EQ(nsnt_fault_latching(NSNT_FAULT_SOURCE_CORE, 0u), 0u);
 }

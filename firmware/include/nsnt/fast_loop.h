@@ -40,6 +40,7 @@ extern "C" {
 #define NSNT_TARGET_FAULT_OPERATOR_STOP  0x0200u /* the operator sent controlled stop */
 #define NSNT_TARGET_FAULT_LINK_LOST      0x0400u /* the PC heartbeat timed out while the vehicle moved */
 #define NSNT_TARGET_FAULT_NOT_ARMED      0x0800u /* since boot: no arm and start from the operator yet */
+#define NSNT_TARGET_FAULT_DRIVE_FAULT    0x1000u /* a motor drive signalled a fault (its fault line tripped the PWM) */
 
 /* What the vehicle does when a fault is raised. */
 typedef enum {
@@ -77,6 +78,11 @@ extern const uint16_t nsnt_fault_policy_rows;
 /* Returns the reaction to one fault bit of source. A bit the table does not
  * list gets NSNT_REACT_RAMP_CUT: an unknown fault stops the vehicle. */
 nsnt_fault_reaction_t nsnt_fault_reaction(nsnt_fault_source_t source, uint16_t bit);
+
+/* Returns those of the fault bits of source whose reaction latches a stop
+ * in the fast loop (ramp, cut or cut); the others pass with their period
+ * or are held by the control task. */
+uint16_t nsnt_fault_latching(nsnt_fault_source_t source, uint16_t bits);
 
 /* Returns the stop ramp's factor after elapsed_steps steps of dt_s: linear
  * from 1 to 0 over ramp_s, then 0. Used by every controlled stop, in the

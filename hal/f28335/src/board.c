@@ -84,6 +84,7 @@ uint16_t nsnt_f28_board_init(const nsnt_f28_hal_cfg_t *cfg, const nsnt_f28_isr_s
     }
     nsnt_f28_clock_enable_peripherals();
     (void)nsnt_f28_gpio_apply(nsnt_f28_board_pins, nsnt_f28_board_pin_count);
+    nsnt_f28_gpio_async(NSNT_F28_PIN_DRIVE_FAULT);
 
     nsnt_f28_pie_init(isrs->unexpected);
     nsnt_f28_pie_set_vector(NSNT_F28_VEC_TINT0, isrs->control);
@@ -110,6 +111,10 @@ uint16_t nsnt_f28_board_init(const nsnt_f28_hal_cfg_t *cfg, const nsnt_f28_isr_s
     }
     nsnt_f28_pwm_setup(&nsnt_f28_epwm1_regs, cfg->pwm_tbprd);
     nsnt_f28_pwm_setup(&nsnt_f28_epwm2_regs, cfg->pwm_tbprd);
+    /* The drives' fault line forces both outputs low in hardware; the fast
+     * loop sees the trip and latches NSNT_F28_FAULT_DRIVE. */
+    (void)nsnt_f28_pwm_trip_setup(&nsnt_f28_epwm1_regs, NSNT_F28_DRIVE_FAULT_TZ);
+    (void)nsnt_f28_pwm_trip_setup(&nsnt_f28_epwm2_regs, NSNT_F28_DRIVE_FAULT_TZ);
     nsnt_f28_clock_start_pwm_timebase();
     if (nsnt_f28_spi_brr(NSNT_F28_LSPCLK_HZ, NSNT_F28_SSI_BAUD_HZ, &brr) == NSNT_F28_OK) {
         nsnt_f28_ssi_spi_setup(brr);

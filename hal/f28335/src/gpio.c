@@ -15,6 +15,7 @@ const nsnt_f28_pin_t nsnt_f28_board_pins[] = {
     {.pin = 9u, .mux = 0u, .output = 1, .pullup = 0},  /* SSI select 2 */
     {.pin = 10u, .mux = 0u, .output = 1, .pullup = 0}, /* SSI select 3 */
     {.pin = 11u, .mux = 0u, .output = 1, .pullup = 0}, /* SSI select 4 */
+    {.pin = 12u, .mux = 1u, .output = 0, .pullup = 1}, /* TZ1: the drives' open-drain fault line */
     {.pin = 16u, .mux = 1u, .output = 0, .pullup = 1}, /* SPISIMOA */
     {.pin = 17u, .mux = 1u, .output = 0, .pullup = 1}, /* SPISOMIA: a broken line reads all ones */
     {.pin = 18u, .mux = 1u, .output = 0, .pullup = 1}, /* SPICLKA */
@@ -85,6 +86,46 @@ int16_t nsnt_f28_gpio_apply(const nsnt_f28_pin_t *pins, uint16_t count)
     }
     NSNT_F28_EDIS();
     return ok;
+}
+
+/* Returns the qualifier-select register of pin (the same halves as the mux registers). */
+static volatile uint32_t *qsel_register(uint16_t pin)
+{
+    volatile nsnt_f28_gpio_ctrl_regs_t *g = &nsnt_f28_gpio_ctrl_regs;
+    if (pin < PINS_PER_MUX) {
+        return &g->GPAQSEL1;
+    }
+    if (pin < PINS_PER_PORT) {
+        return &g->GPAQSEL2;
+    }
+    if (pin < PINS_PER_PORT + PINS_PER_MUX) {
+        return &g->GPBQSEL1;
+    }
+    return &g->GPBQSEL2;
+}
+
+#define QSEL_ASYNC ((uint32_t)3u) /* 11b: no synchronisation or qualification */
+
+void nsnt_f28_gpio_async(uint16_t pin)
+{
+    volatile uint32_t *q;
+    if (pin >= 2u * PINS_PER_PORT) {
+        return;
+    }
+    q = qsel_register(pin);
+    NSNT_F28_EALLOW();
+    *q = *q | (QSEL_ASYNC << (2u * (pin % PINS_PER_MUX)));
+    NSNT_F28_EDIS();
+}
+
+int16_t nsnt_f28_gpio_read(uint16_t pin)
+{
+    const volatile nsnt_f28_gpio_data_regs_t *d = &nsnt_f28_gpio_data_regs;
+    const uint32_t bit = (uint32_t)1u << (pin % PINS_PER_PORT);
+    if (pin >= 2u * PINS_PER_PORT) {
+        return 0;
+    }
+    return (int16_t)(((pin < PINS_PER_PORT ? d->GPADAT : d->GPBDAT) & bit) != 0u);
 }
 
 void nsnt_f28_gpio_write(uint16_t pin, int16_t level)

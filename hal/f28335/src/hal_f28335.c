@@ -148,6 +148,13 @@ void nsnt_f28_hal_fast_step(uint32_t now_cycles)
     in.drive_limit_left = 0;
     in.core_faults = h->core_pending;
     in.target_faults = (uint16_t)(nsnt_f28_deadline_fast_tick(&h->deadline) | h->operator_faults);
+    /* A trip has already forced the outputs low; raised every tick it holds,
+     * so that a re-arm while the line is still active latches it again. */
+    h->drives_tripped =
+        (int16_t)(nsnt_f28_pwm_tripped(&nsnt_f28_epwm1_regs) || nsnt_f28_pwm_tripped(&nsnt_f28_epwm2_regs));
+    if (h->drives_tripped) {
+        in.target_faults = (uint16_t)(in.target_faults | NSNT_F28_FAULT_DRIVE);
+    }
     h->core_pending = 0u;
     out = nsnt_fast_loop_step(&h->fast, &in);
     h->voltage_right_V = out.voltage_right_V;
@@ -208,7 +215,10 @@ static nsnt_can_operator_in_t operator_inputs(const nsnt_f28_hal_t *h)
     NSNT_F28_CRITICAL_BEGIN(saved);
     in.standstill = (int16_t)!vehicle_moving(h);
     in.latched = (int16_t)(h->fast.latched_core != 0u || (h->fast.latched_target & others) != 0u);
-    in.pending = (int16_t)((h->operator_faults & others) != 0u || h->deadline.faults != 0u || h->core_pending != 0u);
+    /* A core fault that only zeroes its period (a lost reading) does not
+     * stand in the way: only those that will latch a stop. */
+    in.pending = (int16_t)((h->operator_faults & others) != 0u || h->deadline.faults != 0u ||
+                           nsnt_fault_latching(NSNT_FAULT_SOURCE_CORE, h->core_pending) != 0u || h->drives_tripped);
     in.stopping = h->fast.stopping;
     NSNT_F28_CRITICAL_END(saved);
     return in;
@@ -300,6 +310,13 @@ void nsnt_f28_hal_rearm(void)
     h->setpoint_right_radps = 0.0f;
     h->setpoint_left_radps = 0.0f;
     nsnt_f28_deadline_rearm(&h->deadline);
+    /* The trip goes only once the drives no longer pull their fault line
+     * low; while they do it stays, and the next fast tick latches again. */
+    if (h->drives_tripped && nsnt_f28_gpio_read(NSNT_F28_PIN_DRIVE_FAULT)) {
+        nsnt_f28_pwm_trip_clear(&nsnt_f28_epwm1_regs);
+        nsnt_f28_pwm_trip_clear(&nsnt_f28_epwm2_regs);
+        h->drives_tripped = 0;
+    }
     nsnt_fast_loop_rearm(&h->fast);
     NSNT_F28_CRITICAL_END(saved);
 }

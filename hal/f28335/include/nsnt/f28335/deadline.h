@@ -41,6 +41,7 @@ extern "C" {
 #define NSNT_F28_FAULT_UNEXPECTED_ISR NSNT_TARGET_FAULT_UNEXPECTED_ISR
 #define NSNT_F28_FAULT_CLOCK          NSNT_TARGET_FAULT_CLOCK
 #define NSNT_F28_FAULT_ILLEGAL_INSTR  NSNT_TARGET_FAULT_ILLEGAL_INSTR
+#define NSNT_F28_FAULT_DRIVE          NSNT_TARGET_FAULT_DRIVE_FAULT /* the trip zone, see hal_f28335.h */
 
 typedef struct {
     uint32_t task_budget_cycles; /* longest acceptable control step [cycles] */

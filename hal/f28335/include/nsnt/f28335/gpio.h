@@ -9,6 +9,11 @@
  *   GPIO4  output           drive ENABLE of both drives (1 = enabled; the board
  *                           pulls it low, so a reset or a blank chip disables them)
  *   GPIO8..11 outputs       SSI data-line select of joint encoders 1..4 (1 = selected)
+ *   GPIO12 TZ1      (mux 1) the drives' fault line, active low: the open-drain
+ *                           fault outputs of both drives wired together, so the
+ *                           internal pull-up holds it high while neither pulls;
+ *                           asynchronous input (no qualification), so a trip
+ *                           acts even without SYSCLKOUT; both ePWMs trip on it
  *   GPIO16 SPISIMOA (mux 1) unused by SSI (the encoders only talk)
  *   GPIO17 SPISOMIA (mux 1) SSI data (via the selected RS-422 receiver)
  *   GPIO18 SPICLKA  (mux 1) SSI clock to all encoders (RS-422 driver)
@@ -26,11 +31,13 @@
 extern "C" {
 #endif
 
-#define NSNT_F28_PIN_DIR_RIGHT 1u
-#define NSNT_F28_PIN_DIR_LEFT  3u
-#define NSNT_F28_PIN_DRIVE_EN  4u
-#define NSNT_F28_PIN_SSI_SEL0  8u /* encoder k on pin 8 + k */
-#define NSNT_F28_SSI_SELECTS   4u
+#define NSNT_F28_PIN_DIR_RIGHT   1u
+#define NSNT_F28_PIN_DIR_LEFT    3u
+#define NSNT_F28_PIN_DRIVE_EN    4u
+#define NSNT_F28_PIN_DRIVE_FAULT 12u /* TZ1 at mux 1 */
+#define NSNT_F28_DRIVE_FAULT_TZ  1u  /* the trip-zone input on that pin */
+#define NSNT_F28_PIN_SSI_SEL0    8u  /* encoder k on pin 8 + k */
+#define NSNT_F28_SSI_SELECTS     4u
 
 typedef struct {
     uint16_t pin;   /* GPIO number 0..63 */
@@ -47,6 +54,13 @@ extern const uint16_t nsnt_f28_board_pin_count;
  * outputs (no glitch on ENABLE), then mux and pull-ups. Returns 0 if a pin
  * number or mux value is out of range (nothing after it is applied), else 1. */
 int16_t nsnt_f28_gpio_apply(const nsnt_f28_pin_t *pins, uint16_t count);
+
+/* Makes input pin (0..63) asynchronous: no qualification by SYSCLKOUT
+ * (GPxQSELn field 11b), as a trip-zone input should be. */
+void nsnt_f28_gpio_async(uint16_t pin);
+
+/* Returns the level (0 or 1) GPxDAT reads on pin (0..63), whatever its mux. */
+int16_t nsnt_f28_gpio_read(uint16_t pin);
 
 /* Drives GPIO pin (0..63) high (level 1) or low. */
 void nsnt_f28_gpio_write(uint16_t pin, int16_t level);

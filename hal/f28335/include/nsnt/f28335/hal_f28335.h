@@ -10,7 +10,10 @@
  *    deadline monitor, then the core's fast loop (nsnt/fast_loop.h: the
  *    fault policy, the stop ramp and the two wheel PI loops, the same code
  *    the SIL's host backend runs) and writes its outputs to the ePWMs, DIR
- *    and ENABLE. While a latched stop ramps or holds the drives cut, it
+ *    and ENABLE. A one-shot trip of either ePWM (the drives' fault line on
+ *    TZ1, which forces both outputs low in hardware) raises
+ *    NSNT_F28_FAULT_DRIVE every tick it holds (cut; a re-arm clears the
+ *    trip once the line is inactive again). While a latched stop ramps or holds the drives cut, it
  *    also writes watchdog key 0xAA (see nsnt_f28_hal_fast_step). The board has no "current limit active" input from the
  *    drives, so the fast loop gets drive-limit sign 0 on both wheels;
  *  - the control task (CPU Timer 0, 100 Hz, preemptible by the fast loop
@@ -74,7 +77,7 @@ extern "C" {
      (NSNT_TARGET_FAULT_TASK_OVERRUN | NSNT_TARGET_FAULT_TASK_MISSED | NSNT_TARGET_FAULT_FAST_OVERRUN |                \
       NSNT_TARGET_FAULT_WATCHDOG_RESET | NSNT_TARGET_FAULT_UNEXPECTED_ISR | NSNT_TARGET_FAULT_CLOCK |                  \
       NSNT_TARGET_FAULT_ILLEGAL_INSTR | NSNT_TARGET_FAULT_OPERATOR_ESTOP | NSNT_TARGET_FAULT_OPERATOR_STOP |           \
-      NSNT_TARGET_FAULT_LINK_LOST | NSNT_TARGET_FAULT_NOT_ARMED)) != 0
+      NSNT_TARGET_FAULT_LINK_LOST | NSNT_TARGET_FAULT_NOT_ARMED | NSNT_TARGET_FAULT_DRIVE_FAULT)) != 0
 #error "NSNT_F28_FAULT_CORE shares a bit with a target fault in the status frame"
 #endif
 
@@ -121,6 +124,7 @@ typedef struct {
     nsnt_f28_pwm_cmd_t pwm_right;
     nsnt_f28_pwm_cmd_t pwm_left;
     int16_t drives_enabled; /* level written to ENABLE */
+    int16_t drives_tripped; /* 1 while a one-shot trip (the drives' fault line, TZ1) holds either ePWM */
     nsnt_f28_deadline_t deadline;
     nsnt_f28_perf_t perf_task; /* the control step, preemptions included */
     nsnt_f28_perf_t perf_fast; /* one fast-loop run */
@@ -181,7 +185,8 @@ void nsnt_f28_hal_control_end(uint32_t now_cycles);
  * interrupt only queues the operator frame, and a re-arm there could
  * preempt a control step halfway and have its stale setpoints written
  * after the zeroing. A fault still present latches again when it is next
- * raised. */
+ * raised; so does a PWM trip, which is cleared only when the drives' fault
+ * line reads inactive (high) again. */
 void nsnt_f28_hal_rearm(void);
 
 /* Passes of the receive interrupt over its mailboxes, per receive mailbox:

@@ -50,7 +50,8 @@ typedef struct {
     uint32_t now_us;    /* the DSP clock (nsnt_hal_time_us) */
     int16_t standstill; /* 1: both wheels below the moving threshold */
     int16_t latched;    /* 1: a latched stop other than NOT_ARMED holds (fast loop) */
-    int16_t pending;    /* 1: a fault other than NOT_ARMED waits for the next fast tick */
+    int16_t pending;    /* 1: a fault other than NOT_ARMED waits for the next fast tick and will latch a stop
+                           (nsnt_fault_latching: a core fault that only zeroes its period does not count) */
     int16_t stopping;   /* 1: the fast loop's stop ramp runs or has run */
 } nsnt_can_operator_in_t;
 
