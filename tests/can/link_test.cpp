@@ -3,6 +3,8 @@
 // the clock wrap, and telemetry frames decoded back by the codec.
 #include <gtest/gtest.h>
 
+#include "pc_frame.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -14,21 +16,6 @@ extern "C" {
 }
 
 namespace {
-
-// Encodes a PC frame of message mi with counter and the given raw signals.
-nsnt_can_frame_t frame(uint16_t mi, uint16_t counter, std::initializer_list<std::pair<uint16_t, int64_t>> raws)
-{
-    nsnt_can_values_t v{};
-    v.message = mi;
-    v.raw[NSNT_CAN_SIG_COUNTER] = counter;
-    for (const auto &r : raws) {
-        v.raw[r.first] = r.second;
-    }
-    nsnt_can_frame_t f{};
-    const nsnt_can_result_t r = nsnt_can_encode(&v, &f);
-    EXPECT_EQ(r.error, NSNT_CAN_OK) << nsnt_can_messages[mi].name << ": " << nsnt_can_error_str(r.error);
-    return f;
-}
 
 // camera_pose at x, y [mm], heading [1e-4 rad].
 nsnt_can_frame_t pose_frame(uint16_t counter, int64_t x_mm, int64_t y_mm, int64_t heading)

@@ -7,6 +7,8 @@
 // counted, and the heartbeat_dsp state.
 #include <gtest/gtest.h>
 
+#include "pc_frame.hpp"
+
 #include <cmath>
 
 extern "C" {
@@ -17,19 +19,6 @@ extern "C" {
 }
 
 namespace {
-
-nsnt_can_frame_t frame(uint16_t mi, uint16_t counter, std::initializer_list<std::pair<uint16_t, int64_t>> raws)
-{
-    nsnt_can_values_t v{};
-    v.message = mi;
-    v.raw[NSNT_CAN_SIG_COUNTER] = counter;
-    for (const auto &r : raws) {
-        v.raw[r.first] = r.second;
-    }
-    nsnt_can_frame_t f{};
-    EXPECT_EQ(nsnt_can_encode(&v, &f).error, NSNT_CAN_OK) << nsnt_can_messages[mi].name;
-    return f;
-}
 
 const float kBeta[3] = {0.05f, -0.02f, 0.01f};
 
