@@ -111,10 +111,14 @@ TEST_F(Operator, StartBeforeArmIsRefusedArmThenStartReleasesAtTheStartsPeriod)
     EXPECT_EQ(op_.commands_refused, 1u);
 }
 
-TEST_F(Operator, AStartIsRefusedWithAFaultLatchedOrPendingOrAtATimeTheTaskRefuses)
+TEST_F(Operator, AStartIsRefusedMovingWithAFaultLatchedOrPendingOrAtATimeTheTaskRefuses)
 {
     command(NSNT_CAN_COMMAND_ARM);
     (void)take(&task_);
+    in_.standstill = 0;
+    command(NSNT_CAN_COMMAND_START);
+    EXPECT_EQ(take(&task_).result, NSNT_CAN_OPERATOR_REFUSED) << "moving";
+    in_.standstill = 1;
     in_.latched = 1;
     command(NSNT_CAN_COMMAND_START);
     EXPECT_EQ(take(&task_).result, NSNT_CAN_OPERATOR_REFUSED) << "a latched stop";
@@ -129,7 +133,7 @@ TEST_F(Operator, AStartIsRefusedWithAFaultLatchedOrPendingOrAtATimeTheTaskRefuse
     EXPECT_EQ(take(&task_).result, NSNT_CAN_OPERATOR_REFUSED) << "2 s stale";
     command(NSNT_CAN_COMMAND_START, 5000000u + 20000000u);
     EXPECT_EQ(take(&task_).result, NSNT_CAN_OPERATOR_REFUSED) << "20 s ahead";
-    EXPECT_EQ(op_.starts_refused, 4u);
+    EXPECT_EQ(op_.starts_refused, 5u);
     EXPECT_EQ(op_.start_pending, 0);
     EXPECT_EQ(task_.clock, NSNT_TASK_CLOCK_FREE) << "the task's reference untouched";
 }

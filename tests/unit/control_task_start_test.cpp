@@ -209,3 +209,42 @@ TEST_F(TaskStart, EstimatorValuesAreTunedAndCheckedLikeInit)
 }
 
 } // namespace
+
+namespace {
+
+// With the estimator: a start under the latched camera-silence stop is
+// refused (the operator re-arms first), and taken once re-armed.
+TEST(TaskStartEstimator, AStartUnderTheCameraSilenceStopIsRefused)
+{
+    nsnt_hal_host_reset();
+    nsnt_control_task_t task{};
+    ASSERT_EQ(nsnt_control_task_init(&task, &nsnt_ea_controller).status, NSNT_OK);
+    nsnt_estimator_cfg_t e = nsnt_ea_estimator;
+    e.silence_timeout_s = 0.2f;
+    ASSERT_EQ(nsnt_control_task_use_estimator(&task, &e, 0.5f).status, NSNT_OK);
+    nsnt_hal_host_set_joint_angles(kBeta, 3, 1);
+    nsnt_hal_host_set_wheel_speeds(0.0f, 0.0f, 1);
+    uint32_t k = 0;
+    auto period = [&](bool camera) {
+        nsnt_hal_host_set_time_us(k * 10000u);
+        if (camera) {
+            const nsnt_pose_t z{-2.297f, 0.0f, 0.0f};
+            nsnt_hal_host_push_camera_pose(&z, k * 10000u);
+        }
+        ++k;
+        return nsnt_control_task_step(&task);
+    };
+    (void)period(true);
+    nsnt_status_t s = NSNT_OK;
+    for (int i = 0; i < 40 && s != NSNT_ERR_CAMERA_SILENT; ++i) {
+        s = period(false);
+    }
+    ASSERT_EQ(s, NSNT_ERR_CAMERA_SILENT) << "the stop latched";
+    EXPECT_EQ(nsnt_control_task_start(&task, nsnt_hal_time_us()), NSNT_TASK_START_STOPPING);
+    EXPECT_EQ(task.clock, NSNT_TASK_CLOCK_FREE) << "nothing changed";
+    (void)period(true); // the camera is back
+    ASSERT_EQ(nsnt_control_task_rearm(&task), NSNT_OK);
+    EXPECT_EQ(nsnt_control_task_start(&task, nsnt_hal_time_us()), NSNT_TASK_START_TAKEN);
+}
+
+} // namespace

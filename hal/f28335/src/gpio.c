@@ -38,16 +38,16 @@ const uint16_t nsnt_f28_board_pin_count = (uint16_t)(sizeof nsnt_f28_board_pins 
 static volatile uint32_t *mux_register(uint16_t pin)
 {
     volatile nsnt_f28_gpio_ctrl_regs_t *g = &nsnt_f28_gpio_ctrl_regs;
-    if (pin < PINS_PER_MUX) {
-        return &g->GPAMUX1;
-    }
-    if (pin < PINS_PER_PORT) {
-        return &g->GPAMUX2;
-    }
-    if (pin < PINS_PER_PORT + PINS_PER_MUX) {
-        return &g->GPBMUX1;
-    }
-    return &g->GPBMUX2;
+    volatile uint32_t *const halves[4] = {&g->GPAMUX1, &g->GPAMUX2, &g->GPBMUX1, &g->GPBMUX2};
+    return halves[pin / PINS_PER_MUX];
+}
+
+/* Returns the qualifier-select register of pin (the same halves as the mux registers). */
+static volatile uint32_t *qsel_register(uint16_t pin)
+{
+    volatile nsnt_f28_gpio_ctrl_regs_t *g = &nsnt_f28_gpio_ctrl_regs;
+    volatile uint32_t *const halves[4] = {&g->GPAQSEL1, &g->GPAQSEL2, &g->GPBQSEL1, &g->GPBQSEL2};
+    return halves[pin / PINS_PER_MUX];
 }
 
 /* Applies one pin (already range-checked). */
@@ -86,22 +86,6 @@ int16_t nsnt_f28_gpio_apply(const nsnt_f28_pin_t *pins, uint16_t count)
     }
     NSNT_F28_EDIS();
     return ok;
-}
-
-/* Returns the qualifier-select register of pin (the same halves as the mux registers). */
-static volatile uint32_t *qsel_register(uint16_t pin)
-{
-    volatile nsnt_f28_gpio_ctrl_regs_t *g = &nsnt_f28_gpio_ctrl_regs;
-    if (pin < PINS_PER_MUX) {
-        return &g->GPAQSEL1;
-    }
-    if (pin < PINS_PER_PORT) {
-        return &g->GPAQSEL2;
-    }
-    if (pin < PINS_PER_PORT + PINS_PER_MUX) {
-        return &g->GPBQSEL1;
-    }
-    return &g->GPBQSEL2;
 }
 
 #define QSEL_ASYNC ((uint32_t)3u) /* 11b: no synchronisation or qualification */

@@ -67,8 +67,13 @@ static nsnt_can_operator_result_t start(nsnt_can_operator_t *op, nsnt_control_ta
                                         const nsnt_can_link_command_t *cmd, const nsnt_can_operator_in_t *in,
                                         nsnt_can_operator_out_t *out)
 {
-    if (!op->armed || !clean(in) ||
-        (task != NULL && nsnt_control_task_start(task, cmd->start_at_us) != NSNT_TASK_START_TAKEN)) {
+    /* A start restarts the reference at its t = 0: only from standstill,
+     * armed, and with nothing but NOT_ARMED in the way. */
+    int16_t taken = (int16_t)(op->armed && in->standstill && clean(in));
+    if (taken && task != NULL) {
+        taken = (int16_t)(nsnt_control_task_start(task, cmd->start_at_us) == NSNT_TASK_START_TAKEN);
+    }
+    if (!taken) {
         ++op->starts_refused;
         return NSNT_CAN_OPERATOR_REFUSED;
     }

@@ -74,7 +74,7 @@ typedef struct {
     nsnt_can_link_pc_state_t pc_state; /* the PC heartbeat at the last tick */
     uint32_t commands_taken;
     uint32_t commands_refused;   /* every refusal below included */
-    uint32_t starts_refused;     /* start without arm, with a fault, or at a time the task refused */
+    uint32_t starts_refused;     /* start without arm, moving, with a fault, or at a time the task refused */
     uint32_t starts_cancelled;   /* a start whose t = 0 came while a fault was latched or pending */
     uint32_t parameters_applied; /* parameter writes the task took */
     uint32_t parameters_refused; /* moving, a fault or a start pending, no task, or the task's check refused */
@@ -98,8 +98,8 @@ nsnt_can_operator_out_t nsnt_can_operator_tick(nsnt_can_operator_t *op, nsnt_can
  * commands"): emergency stop raises OPERATOR_ESTOP, stop OPERATOR_STOP
  * (each also cancels a pending start); re-arm re-arms the task
  * (nsnt_control_task_rearm, refused while the camera is silent) and then
- * the backend; arm arms; start, when armed and nothing but NOT_ARMED is
- * latched or pending, hands start_at_us to nsnt_control_task_start() (a
+ * the backend; arm arms; start, when armed, at standstill and with nothing
+ * but NOT_ARMED latched or pending, hands start_at_us to nsnt_control_task_start() (a
  * time it refuses refuses the start) and releases the hold once the task
  * reaches it (at once without a task); a parameter write is applied through
  * nsnt_control_task_tune() at standstill with no fault and no start
