@@ -628,6 +628,72 @@ TEST(RobotConfig, PassesTheCoreChecksAndFitsTheBoard)
     EXPECT_EQ(h.cycles_per_us, 150u);
 }
 
+// --- The drives' fault line: GPIO12 = TZ1 trips both ePWMs ---
+
+// Expected values from TI: GPIO12's 2-bit fields are bits 25:24 of GPAMUX1
+// and GPAQSEL1 (DSP2833x_Gpio.h GPA1_BITS / GPAQSEL1 bits), mux 1 is TZ1
+// (SPRS439 GPIO MUX table; C2000Ware InitTzGpio), qualification 11b is
+// asynchronous, GPAPUD bit 12 = 0 enables the pull-up (SPRUFB0 GPIO);
+// TZSEL OSHT1 is bit 8, TZCTL TZA = TZB = 10b (forced low) is 0x000A (SPRUG04).
+TEST_F(HalF28335, StartUpWiresTheDrivesFaultLineToBothTripZones)
+{
+    ASSERT_EQ(boot(), 0u);
+    EXPECT_EQ(nsnt_f28_gpio_ctrl_regs.GPAMUX1 & 0x03000000u, 0x01000000u) << "GPIO12 = TZ1";
+    EXPECT_EQ(nsnt_f28_gpio_ctrl_regs.GPAQSEL1 & 0x03000000u, 0x03000000u) << "asynchronous";
+    EXPECT_EQ(nsnt_f28_gpio_ctrl_regs.GPAPUD & 0x00001000u, 0u) << "pull-up on: the line is open drain";
+    EXPECT_EQ(nsnt_f28_gpio_ctrl_regs.GPADIR & 0x00001000u, 0u) << "an input";
+    for (volatile nsnt_f28_epwm_regs_t *pwm : {&nsnt_f28_epwm1_regs, &nsnt_f28_epwm2_regs}) {
+        EXPECT_EQ(pwm->TZSEL, 0x0100u) << "one-shot trip from TZ1";
+        EXPECT_EQ(pwm->TZCTL, 0x000Au) << "both outputs forced low";
+        EXPECT_EQ(pwm->TZEINT, 0u);
+    }
+    EXPECT_EALLOW_BALANCED();
+}
+
+// Plays a drive pulling the fault line low: both one-shot trips latch.
+static void drive_fault_line(bool low)
+{
+    if (low) {
+        nsnt_f28_gpio_data_regs.GPADAT &= ~(1u << NSNT_F28_PIN_DRIVE_FAULT);
+        nsnt_f28_epwm1_regs.TZFLG = NSNT_F28_TZ_OST | NSNT_F28_TZ_INT;
+        nsnt_f28_epwm2_regs.TZFLG = NSNT_F28_TZ_OST | NSNT_F28_TZ_INT;
+    } else {
+        nsnt_f28_gpio_data_regs.GPADAT |= 1u << NSNT_F28_PIN_DRIVE_FAULT;
+    }
+}
+
+TEST_F(HalF28335, ADriveFaultCutsAtOnceAndReArmClearsTheTripOnlyOnceTheLineIsHigh)
+{
+    ASSERT_EQ(boot(), 0u);
+    nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
+    run_ms(5, 0.0f);
+    ASSERT_EQ(g_nsnt_f28_hal.drives_enabled, 1);
+    drive_fault_line(true);
+    fast();
+    EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 0) << "cut at the next fast tick";
+    EXPECT_NE(g_nsnt_f28_hal.fast.latched_target & NSNT_TARGET_FAULT_DRIVE_FAULT, 0u);
+    EXPECT_EQ(g_nsnt_f28_hal.fast.stopping, 0) << "no ramp: the hardware has forced the outputs low";
+    // Re-arm while the drive still pulls the line low: the trip stays.
+    nsnt_f28_epwm1_regs.TZCLR = 0u;
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM), NSNT_CAN_OPERATOR_DONE);
+    EXPECT_EQ(nsnt_f28_epwm1_regs.TZCLR, 0u) << "not cleared under an active line";
+    nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
+    run_ms(5, 0.0f);
+    EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 0) << "latched again";
+    // The drive lets go: the next re-arm clears both trips and drives again.
+    drive_fault_line(false);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM), NSNT_CAN_OPERATOR_DONE);
+    for (volatile nsnt_f28_epwm_regs_t *pwm : {&nsnt_f28_epwm1_regs, &nsnt_f28_epwm2_regs}) {
+        EXPECT_EQ(pwm->TZCLR, NSNT_F28_TZ_OST | NSNT_F28_TZ_INT) << "write 1 to clear OST and INT";
+        pwm->TZFLG = static_cast<uint16_t>(pwm->TZFLG & ~pwm->TZCLR); // what the hardware does
+    }
+    nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
+    run_ms(2, 0.0f);
+    EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 1);
+    EXPECT_EQ(g_nsnt_f28_hal.fast.latched_target, 0u);
+    EXPECT_EALLOW_BALANCED();
+}
+
 // --- Operator commands over eCAN, acted on in the control-task context ---
 
 TEST_F(HalF28335, AfterBootTheDrivesStayCutUntilArmAndStart)
@@ -637,18 +703,18 @@ TEST_F(HalF28335, AfterBootTheDrivesStayCutUntilArmAndStart)
     run_ms(20, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 0) << "not armed";
     EXPECT_NE(g_nsnt_f28_hal.fast.latched_target & NSNT_TARGET_FAULT_NOT_ARMED, 0u);
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_START), NSNT_F28_OPERATOR_REFUSED) << "start before arm";
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_ARM), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_START), NSNT_CAN_OPERATOR_REFUSED) << "start before arm";
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_ARM), NSNT_CAN_OPERATOR_DONE);
     run_ms(20, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 0) << "armed, not started";
     pc_deliver(0u, pc_command(++counter_, NSNT_CAN_COMMAND_START, 7u, 2500000u));
-    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_F28_OPERATOR_DONE);
-    EXPECT_EQ(g_nsnt_f28_hal.trajectory_id, 7u);
-    EXPECT_EQ(g_nsnt_f28_hal.start_at_us, 2500000u);
+    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_CAN_OPERATOR_DONE);
+    EXPECT_EQ(g_nsnt_f28_hal.op.trajectory_id, 7u);
+    EXPECT_EQ(g_nsnt_f28_hal.op.start_at_us, 2500000u);
     nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
     run_ms(2, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 1) << "started";
-    EXPECT_EQ(g_nsnt_f28_hal.commands_refused, 1u);
+    EXPECT_EQ(g_nsnt_f28_hal.op.commands_refused, 1u);
 }
 
 TEST_F(HalF28335, EmergencyStopCutsAtTheNextFastTickAndLatches)
@@ -657,7 +723,7 @@ TEST_F(HalF28335, EmergencyStopCutsAtTheNextFastTickAndLatches)
     nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
     run_ms(5, 0.0f);
     ASSERT_EQ(g_nsnt_f28_hal.drives_enabled, 1);
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_EMERGENCY_STOP), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_EMERGENCY_STOP), NSNT_CAN_OPERATOR_DONE);
     fast();
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 0) << "cut at once, no ramp";
     EXPECT_EQ(nsnt_f28_epwm1_regs.AQCSFRC, NSNT_F28_AQCSFRC_CSFA_LOW);
@@ -666,7 +732,7 @@ TEST_F(HalF28335, EmergencyStopCutsAtTheNextFastTickAndLatches)
     run_ms(50, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 0) << "latched: new setpoints do not drive";
     // The operator's re-arm releases it; the next setpoints drive again.
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM), NSNT_CAN_OPERATOR_DONE);
     nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
     run_ms(2, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 1);
@@ -678,7 +744,7 @@ TEST_F(HalF28335, ControlledStopRampsThenCutsAndReArmDrivesAgain)
     ASSERT_EQ(boot(), 0u);
     nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
     run_ms(5, 0.0f);
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_STOP), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_STOP), NSNT_CAN_OPERATOR_DONE);
     fast();
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 1) << "a ramp, not a cut";
     EXPECT_LT(g_nsnt_f28_hal.stop_factor, 1.0f);
@@ -687,7 +753,7 @@ TEST_F(HalF28335, ControlledStopRampsThenCutsAndReArmDrivesAgain)
     run_ms(ramp_ms + 5, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 0) << "cut at the ramp's end";
     EXPECT_EQ(g_nsnt_f28_hal.fast.latched_target, NSNT_TARGET_FAULT_OPERATOR_STOP);
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM), NSNT_CAN_OPERATOR_DONE);
     nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
     run_ms(2, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 1);
@@ -702,16 +768,16 @@ TEST_F(HalF28335, ACorruptOrReplayedCommandChangesNothingAndIsCounted)
     nsnt_can_frame_t corrupt = pc_command(++counter_, NSNT_CAN_COMMAND_EMERGENCY_STOP);
     corrupt.data[1] ^= 0x01u;
     pc_deliver(0u, corrupt);
-    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_F28_OPERATOR_IDLE);
+    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_CAN_OPERATOR_IDLE);
     // Replays: the very frame of an accepted arm, then an emergency stop on
     // that frame's counter.
     const nsnt_can_frame_t arm = pc_command(++counter_, NSNT_CAN_COMMAND_ARM);
     pc_deliver(0u, arm);
-    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_CAN_OPERATOR_DONE);
     pc_deliver(0u, arm);
-    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_F28_OPERATOR_IDLE) << "the same frame again";
+    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_CAN_OPERATOR_IDLE) << "the same frame again";
     pc_deliver(0u, pc_command(counter_, NSNT_CAN_COMMAND_EMERGENCY_STOP));
-    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_F28_OPERATOR_IDLE) << "a stop on a used counter";
+    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_CAN_OPERATOR_IDLE) << "a stop on a used counter";
     run_ms(5, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 1) << "still driving";
     EXPECT_EQ(g_nsnt_f28_hal.fast.latched_target, 0u);
@@ -733,7 +799,7 @@ TEST_F(HalF28335, HeartbeatLossWhileDrivingRampsToAStop)
     ASSERT_EQ(boot(), 0u);
     pc_deliver(0u, pc_frame(NSNT_CAN_MSG_HEARTBEAT_PC, ++counter_, {}));
     (void)nsnt_f28_hal_operator_step(nullptr);
-    EXPECT_EQ(g_nsnt_f28_hal.pc_state, NSNT_CAN_LINK_PC_ALIVE);
+    EXPECT_EQ(g_nsnt_f28_hal.op.pc_state, NSNT_CAN_LINK_PC_ALIVE);
     nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
     int lost_at_ms = -1;
     for (int ms = 0; ms < 1000 && lost_at_ms < 0; ms += 10) {
@@ -744,7 +810,7 @@ TEST_F(HalF28335, HeartbeatLossWhileDrivingRampsToAStop)
         }
     }
     ASSERT_GT(lost_at_ms, 0) << "LINK_LOST raised";
-    EXPECT_EQ(g_nsnt_f28_hal.pc_state, NSNT_CAN_LINK_PC_LOST);
+    EXPECT_EQ(g_nsnt_f28_hal.op.pc_state, NSNT_CAN_LINK_PC_LOST);
     EXPECT_GE(static_cast<uint32_t>(lost_at_ms) * 1000u, NSNT_CAN_LINK_HEARTBEAT_TIMEOUT_US)
         << "not before the timeout";
     fast();
@@ -761,19 +827,75 @@ TEST_F(HalF28335, HeartbeatLossAtStandstillOnlyReports)
         run_ms(10, 0.0f);
         (void)nsnt_f28_hal_operator_step(nullptr);
     }
-    EXPECT_EQ(g_nsnt_f28_hal.pc_state, NSNT_CAN_LINK_PC_LOST);
+    EXPECT_EQ(g_nsnt_f28_hal.op.pc_state, NSNT_CAN_LINK_PC_LOST);
     EXPECT_EQ(g_nsnt_f28_hal.operator_faults, 0u);
 }
 
-TEST_F(HalF28335, ParameterWritesAreCountedNotApplied)
+TEST_F(HalF28335, AParameterWriteWithoutATaskIsRefusedAndCounted)
 {
     ASSERT_EQ(boot(), 0u);
     const nsnt_can_link_parameter_t &p = nsnt_can_link_parameters[0];
     pc_deliver(0u, pc_frame(NSNT_CAN_MSG_PARAMETER_WRITE, ++counter_,
                             {{NSNT_CAN_SIG_PARAMETER_WRITE_PARAMETER_ID, p.id},
                              {NSNT_CAN_SIG_PARAMETER_WRITE_VALUE, p.min_micro}}));
-    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_F28_OPERATOR_DONE);
-    EXPECT_EQ(g_nsnt_f28_hal.parameters_ignored, 1u);
+    EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_CAN_OPERATOR_REFUSED) << "nothing to apply it to";
+    EXPECT_EQ(g_nsnt_f28_hal.op.parameters_refused, 1u);
+    EXPECT_EQ(g_nsnt_f28_hal.op.parameters_applied, 0u);
+}
+
+// Start through the task: the hold stays until the period the task reaches
+// start_at_us, and is released in that period's operator step.
+TEST_F(HalF28335, StartReleasesTheDrivesAtThePeriodOfStartAtUs)
+{
+    ASSERT_EQ(boot(false), 0u);
+    static nsnt_control_task_t task;
+    ASSERT_EQ(nsnt_control_task_init(&task, &nsnt_f28_robot_controller).status, NSNT_OK);
+    auto period = [&]() {
+        run_ms(10, 0.0f);
+        (void)nsnt_control_task_step(&task);
+        return nsnt_f28_hal_operator_step(&task);
+    };
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_ARM, &task), NSNT_CAN_OPERATOR_DONE);
+    const uint32_t start_at_us = nsnt_hal_time_us() + 37000u; // 3.7 periods ahead
+    pc_deliver(0u, pc_command(++counter_, NSNT_CAN_COMMAND_START, 9u, start_at_us));
+    EXPECT_EQ(nsnt_f28_hal_operator_step(&task), NSNT_CAN_OPERATOR_DONE);
+    int released_after = -1;
+    for (int k = 1; k <= 6 && released_after < 0; ++k) {
+        (void)period();
+        if ((g_nsnt_f28_hal.operator_faults & NSNT_TARGET_FAULT_NOT_ARMED) == 0u) {
+            released_after = k;
+            EXPECT_GE(nsnt_hal_time_us(), start_at_us) << "not before start_at_us";
+            EXPECT_EQ(task.telemetry.step, 0u) << "that period ran the reference at t = 0 (3 ms after it)";
+        } else {
+            EXPECT_LT(nsnt_hal_time_us(), start_at_us) << "held while start_at_us is ahead, period " << k;
+            EXPECT_EQ(nsnt_control_task_started(&task), 0);
+        }
+    }
+    EXPECT_EQ(released_after, 4) << "the first period at or after start_at_us";
+    nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
+    run_ms(2, 0.0f);
+    EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 1);
+    EXPECT_EQ(g_nsnt_f28_hal.op.trajectory_id, 9u);
+}
+
+// A parameter write over eCAN reaches the task at standstill.
+TEST_F(HalF28335, AParameterWriteAtStandstillTunesTheTask)
+{
+    ASSERT_EQ(boot(), 0u);
+    static nsnt_control_task_t task;
+    ASSERT_EQ(nsnt_control_task_init(&task, &nsnt_f28_robot_controller).status, NSNT_OK);
+    ASSERT_EQ(task.cfg.outer.law, NSNT_LAW_SAMSON);
+    const nsnt_can_link_parameter_t *xi = nsnt_can_link_parameter(2u);
+    ASSERT_NE(xi, nullptr);
+    ASSERT_EQ(xi->tunable, NSNT_TUNE_OUTER_XI);
+    run_ms(10, 0.0f);
+    pc_deliver(0u, pc_frame(NSNT_CAN_MSG_PARAMETER_WRITE, ++counter_,
+                            {{NSNT_CAN_SIG_PARAMETER_WRITE_PARAMETER_ID, xi->id},
+                             {NSNT_CAN_SIG_PARAMETER_WRITE_VALUE, 1500000}}));
+    EXPECT_EQ(nsnt_f28_hal_operator_step(&task), NSNT_CAN_OPERATOR_DONE);
+    EXPECT_FLOAT_EQ(task.cfg.outer.samson.xi, 1.5f);
+    EXPECT_EQ(g_nsnt_f28_hal.op.parameters_applied, 1u);
+    EXPECT_EQ(g_nsnt_f28_hal.op.parameters_refused, 0u);
 }
 
 // Re-arm through the task: refused while the camera is silent (nothing is
@@ -804,7 +926,7 @@ TEST_F(HalF28335, ReArmIsRefusedWhileTheCameraIsSilent)
         }
         nsnt_f28_hal_control_begin(now_);
         (void)nsnt_control_task_step(&task);
-        const nsnt_f28_operator_result_t r = nsnt_f28_hal_operator_step(&task);
+        const nsnt_can_operator_result_t r = nsnt_f28_hal_operator_step(&task);
         nsnt_f28_hal_control_end(now_ + 50000u);
         return r;
     };
@@ -813,19 +935,19 @@ TEST_F(HalF28335, ReArmIsRefusedWhileTheCameraIsSilent)
         (void)period();
     }
     ASSERT_TRUE(nsnt_estimator_has_fix(&task.estimator)) << "the camera poses reached the estimator";
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_STOP, &task), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_STOP, &task), NSNT_CAN_OPERATOR_DONE);
     const int silent_periods = static_cast<int>(nsnt_f28_robot_estimator.silence_timeout_s * 100.0f) + 20;
     for (int k = 0; k < silent_periods; ++k) {
         (void)period();
     }
     ASSERT_TRUE(nsnt_estimator_silent(&task.estimator, nsnt_hal_time_us()));
-    const uint32_t refused = g_nsnt_f28_hal.commands_refused;
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM, &task), NSNT_F28_OPERATOR_REFUSED);
-    EXPECT_EQ(g_nsnt_f28_hal.commands_refused, refused + 1u);
+    const uint32_t refused = g_nsnt_f28_hal.op.commands_refused;
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM, &task), NSNT_CAN_OPERATOR_REFUSED);
+    EXPECT_EQ(g_nsnt_f28_hal.op.commands_refused, refused + 1u);
     EXPECT_NE(g_nsnt_f28_hal.fast.latched_target & NSNT_TARGET_FAULT_OPERATOR_STOP, 0u) << "nothing released";
     camera();
     (void)period();
-    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM, &task), NSNT_F28_OPERATOR_DONE);
+    EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_REARM, &task), NSNT_CAN_OPERATOR_DONE);
     fast();
     EXPECT_EQ(g_nsnt_f28_hal.fast.latched_target, 0u);
 }
