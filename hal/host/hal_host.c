@@ -27,6 +27,7 @@ typedef struct {
     int16_t drive_limit_left;
     uint16_t core_pending;   /* NSNT_FAULT_* reported since the last fast step */
     uint16_t target_pending; /* NSNT_TARGET_FAULT_* raised since the last fast step */
+    uint16_t target_held;    /* NSNT_TARGET_FAULT_* raised at every fast step until changed (the operator's) */
     nsnt_fast_loop_out_t fast_out;
     nsnt_telemetry_t telemetry;
     uint32_t telemetry_count;
@@ -130,14 +131,38 @@ void nsnt_hal_host_raise_target_fault(uint16_t fault_bits)
     g_host.target_pending = (uint16_t)(g_host.target_pending | fault_bits);
 }
 
+void nsnt_hal_host_hold_target_faults(uint16_t fault_bits)
+{
+    g_host.target_held = (uint16_t)(g_host.target_held | fault_bits);
+}
+
+uint16_t nsnt_hal_host_held_target_faults(void)
+{
+    return g_host.target_held;
+}
+
+void nsnt_hal_host_pending_faults(uint16_t *core, uint16_t *target)
+{
+    *core = g_host.core_pending;
+    *target = (uint16_t)(g_host.target_pending | g_host.target_held);
+}
+
+void nsnt_hal_host_release_hold(void)
+{
+    g_host.target_held = (uint16_t)(g_host.target_held & (uint16_t)~NSNT_TARGET_FAULT_NOT_ARMED);
+    nsnt_fast_loop_rearm(&g_host.fast);
+}
+
 void nsnt_hal_host_rearm(void)
 {
     /* Stale setpoints of a task that stopped must not drive after the
-     * re-arm; a live task rewrites them within one period. */
+     * re-arm; a live task rewrites them within one period. The operator's
+     * stops clear; the hold until started does not (only a start ends it). */
     g_host.cmd_right_radps = 0.0f;
     g_host.cmd_left_radps = 0.0f;
     g_host.core_pending = 0u;
     g_host.target_pending = 0u;
+    g_host.target_held = (uint16_t)(g_host.target_held & NSNT_TARGET_FAULT_NOT_ARMED);
     nsnt_fast_loop_rearm(&g_host.fast);
 }
 
@@ -163,7 +188,7 @@ void nsnt_hal_host_fast_step(float measured_right_radps, float measured_left_rad
     in.drive_limit_right = g_host.drive_limit_right;
     in.drive_limit_left = g_host.drive_limit_left;
     in.core_faults = g_host.core_pending;
-    in.target_faults = g_host.target_pending;
+    in.target_faults = (uint16_t)(g_host.target_pending | g_host.target_held);
     g_host.core_pending = 0u;
     g_host.target_pending = 0u;
     g_host.fast_out = nsnt_fast_loop_step(&g_host.fast, &in);

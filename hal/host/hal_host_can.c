@@ -7,11 +7,13 @@
 #include <stddef.h>
 
 #include "nsnt/can/messages.h"
+#include "nsnt/can/operator.h"
 #include "nsnt/hal_host.h"
 
 typedef struct {
     nsnt_hal_host_can_cfg_t cfg;
     nsnt_can_link_t link;
+    nsnt_can_operator_t op;
     nsnt_can_frame_t tx[NSNT_HAL_HOST_CAN_TX_QUEUE];
     uint16_t tx_head, tx_count;
     uint32_t slow_periods; /* control periods per heartbeat_dsp (the DBC's period) */
@@ -51,11 +53,11 @@ static nsnt_status_t pop_camera(nsnt_pose_t *z, uint32_t *capture_us)
     return nsnt_can_link_pop_camera_pose(&g_can.link, z, capture_us);
 }
 
-/* Returns the NSNT_TARGET_FAULT_* bits telemetry reports. */
+/* Returns the NSNT_TARGET_FAULT_* bits telemetry reports: latched, and held for the next tick. */
 static uint16_t target_faults(void)
 {
     const nsnt_fast_loop_t *fl = nsnt_hal_host_fast_loop();
-    return fl->latched_target;
+    return (uint16_t)(fl->latched_target | nsnt_hal_host_held_target_faults());
 }
 
 /* The telemetry sink of the host backend: one period's frames. */
@@ -84,6 +86,9 @@ void nsnt_hal_host_can_enable(const nsnt_hal_host_can_cfg_t *cfg)
     g_can = off;
     g_can.cfg = *cfg;
     nsnt_can_link_init(&g_can.link, cfg->heartbeat_timeout_us);
+    /* As on the robot: the drives wait for arm and start. */
+    nsnt_can_operator_init(&g_can.op, 1);
+    nsnt_hal_host_hold_target_faults(NSNT_TARGET_FAULT_NOT_ARMED);
     g_can.slow_periods = 1u;
     if (cfg->control_period_s > 0.0f) {
         const float periods = ((float)period_ms * 1e-3f) / cfg->control_period_s;
@@ -103,26 +108,52 @@ nsnt_can_result_t nsnt_hal_host_can_receive(const nsnt_can_frame_t *frame, uint3
     return r;
 }
 
-/* Returns the NSNT_CAN_STATE_* heartbeat_dsp reports. */
-static uint16_t link_state(void)
+/* Returns what the operator module needs to see. */
+static nsnt_can_operator_in_t operator_inputs(void)
 {
+    const uint16_t others = (uint16_t)~NSNT_TARGET_FAULT_NOT_ARMED;
     const nsnt_fast_loop_t *fl = nsnt_hal_host_fast_loop();
-    if (fl->stopping) {
-        return NSNT_CAN_STATE_STOPPING;
+    uint16_t core = 0u, target = 0u;
+    nsnt_can_operator_in_t in;
+    nsnt_hal_host_pending_faults(&core, &target);
+    in.now_us = nsnt_hal_time_us();
+    in.standstill = standstill();
+    in.latched = (int16_t)(fl->latched_core != 0u || (fl->latched_target & others) != 0u);
+    /* Only faults that will latch a stop stand in the way (not a lost reading). */
+    in.pending = (int16_t)((target & others) != 0u || nsnt_fault_latching(NSNT_FAULT_SOURCE_CORE, core) != 0u);
+    in.stopping = fl->stopping;
+    return in;
+}
+
+/* Does what the operator module decided, in its order: raise, release, re-arm. */
+static void apply_operator(const nsnt_can_operator_out_t *out)
+{
+    nsnt_hal_host_hold_target_faults(out->raise_faults);
+    if (out->release_hold) {
+        nsnt_hal_host_release_hold();
     }
-    if (fl->latched_target != 0u || fl->latched_core != 0u) {
-        return NSNT_CAN_STATE_LATCHED;
+    if (out->rearm) {
+        nsnt_hal_host_rearm();
     }
-    return NSNT_CAN_STATE_RUNNING;
 }
 
 void nsnt_hal_host_can_after_step(nsnt_control_task_t *task)
 {
     nsnt_can_frame_t f;
-    (void)task;
-    (void)nsnt_can_link_tick(&g_can.link, nsnt_hal_time_us());
+    nsnt_can_operator_in_t in = operator_inputs();
+    nsnt_can_operator_out_t out = nsnt_can_operator_tick(&g_can.op, &g_can.link, task, &in);
+    apply_operator(&out);
+    for (;;) {
+        in = operator_inputs();
+        if (!nsnt_can_operator_command(&g_can.op, &g_can.link, task, &in, &out)) {
+            break;
+        }
+        apply_operator(&out);
+    }
     if (g_can.periods % g_can.slow_periods == 0u) {
-        if (nsnt_can_link_build_heartbeat(&g_can.link, link_state(), nsnt_hal_time_us(), &f).error == NSNT_CAN_OK) {
+        in = operator_inputs();
+        if (nsnt_can_link_build_heartbeat(&g_can.link, nsnt_can_operator_state(&g_can.op, &in), in.now_us, &f).error ==
+            NSNT_CAN_OK) {
             send(&f);
         }
         if (g_can.telemetry != NULL &&
@@ -147,6 +178,11 @@ int16_t nsnt_hal_host_can_take_tx(nsnt_can_frame_t *out)
 const nsnt_can_link_t *nsnt_hal_host_can_link(void)
 {
     return &g_can.link;
+}
+
+const nsnt_can_operator_t *nsnt_hal_host_can_operator(void)
+{
+    return &g_can.op;
 }
 
 nsnt_hal_host_can_stats_t nsnt_hal_host_can_stats(void)

@@ -70,9 +70,26 @@ void nsnt_hal_host_set_drive_limits(int16_t right_sign, int16_t left_sign);
  * deadline monitor, watchdog or interrupt handlers would (the SIL has none). */
 void nsnt_hal_host_raise_target_fault(uint16_t fault_bits);
 
-/* Clears every latched stop of the fast loop and the pending faults, and sets
- * both wheel setpoints to zero until the control task writes new ones (the
- * operator's re-arm). */
+/* Raises NSNT_TARGET_FAULT_* bits at every fast step from now on, as the
+ * robot's backend raises the operator's stops and its hold until started
+ * (nsnt/can/operator.h), until a re-arm or a release clears them. */
+void nsnt_hal_host_hold_target_faults(uint16_t fault_bits);
+
+/* Returns the bits nsnt_hal_host_hold_target_faults() holds. */
+uint16_t nsnt_hal_host_held_target_faults(void);
+
+/* Writes the faults waiting for the next fast step: NSNT_FAULT_* the core
+ * reported and NSNT_TARGET_FAULT_* raised or held. */
+void nsnt_hal_host_pending_faults(uint16_t *core, uint16_t *target);
+
+/* Ends the hold until started: stops holding NSNT_TARGET_FAULT_NOT_ARMED and
+ * clears the fast loop's latch of it, keeping the setpoints the live task
+ * wrote (the operator module releases only when nothing else is latched). */
+void nsnt_hal_host_release_hold(void);
+
+/* Clears every latched stop of the fast loop, the pending faults and the
+ * held ones but NOT_ARMED, and sets both wheel setpoints to zero until the
+ * control task writes new ones (the operator's re-arm). */
 void nsnt_hal_host_rearm(void);
 
 /* Writes 1 to each flag whose PI output was clipped at the supply in the

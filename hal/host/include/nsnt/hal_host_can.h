@@ -17,6 +17,7 @@
 
 #include "nsnt/can/codec.h"
 #include "nsnt/can/link.h"
+#include "nsnt/can/operator.h"
 #include "nsnt/control_task.h"
 
 #ifdef __cplusplus
@@ -41,7 +42,9 @@ typedef struct {
 } nsnt_hal_host_can_stats_t;
 
 /* Switches the host backend to the link: camera poses from camera_pose /
- * camera_pose_time frames, telemetry out as frames. Clears the link. */
+ * camera_pose_time frames, telemetry out as frames, and the operator state
+ * machine: the drives are held (NSNT_TARGET_FAULT_NOT_ARMED) until arm and
+ * start come, as on the robot. Clears the link. */
 void nsnt_hal_host_can_enable(const nsnt_hal_host_can_cfg_t *cfg);
 
 /* Takes one frame that arrived at DSP time arrival_us (as the eCAN
@@ -50,8 +53,10 @@ void nsnt_hal_host_can_enable(const nsnt_hal_host_can_cfg_t *cfg);
 nsnt_can_result_t nsnt_hal_host_can_receive(const nsnt_can_frame_t *frame, uint32_t arrival_us);
 
 /* The end of a control period, after nsnt_control_task_step(task) in the
- * task's context: the link's tick, the operator's commands, and every
- * DBC period heartbeat_dsp and telemetry_board. */
+ * task's context, as the F28335 backend's operator step: the operator
+ * module's tick (heartbeat loss) and every waiting command, applied to the
+ * host backend (held faults, release, re-arm); every DBC period
+ * heartbeat_dsp (the module's state) and telemetry_board. */
 void nsnt_hal_host_can_after_step(nsnt_control_task_t *task);
 
 /* Takes the oldest frame the DSP end has queued for the bus. Returns 1 and
@@ -60,6 +65,9 @@ int16_t nsnt_hal_host_can_take_tx(nsnt_can_frame_t *out);
 
 /* Returns the link's state (refusal counts, PC heartbeat), for logs and tests. */
 const nsnt_can_link_t *nsnt_hal_host_can_link(void);
+
+/* Returns the operator state machine (armed, started, its counts). */
+const nsnt_can_operator_t *nsnt_hal_host_can_operator(void);
 
 /* Returns the DSP end's counts. */
 nsnt_hal_host_can_stats_t nsnt_hal_host_can_stats(void);
