@@ -297,6 +297,40 @@ TEST(CanCodec, CommandCounterRefusesRepeatsAndJumpsAndIsNotMovedByARefusal)
     EXPECT_EQ(1u, st.rejected_crc);
 }
 
+TEST(CanCodec, APeriodicMessageReSyncsAfterMoreLossesThanTheWindowACommandDoesNot)
+{
+    nsnt_can_rx_state_t st;
+    nsnt_can_rx_state_init(&st);
+    nsnt_can_values_t out{};
+    const uint16_t periodic = NSNT_CAN_MSG_HEARTBEAT_PC;
+    nsnt_can_frame_t f = encoded(periodic, 15);
+    ASSERT_EQ(NSNT_CAN_OK, nsnt_can_decode(&f, &st, &out).error);
+    // 15 -> 3: three frames lost, one more than the window takes.
+    f = encoded(periodic, 3);
+    EXPECT_EQ(NSNT_CAN_ERR_COUNTER_STALE, nsnt_can_decode(&f, &st, &out).error);
+    // A frame that does not follow the stale one does not re-sync...
+    f = encoded(periodic, 9);
+    EXPECT_EQ(NSNT_CAN_ERR_COUNTER_STALE, nsnt_can_decode(&f, &st, &out).error);
+    // ...but the one after it does, and the stream goes on from there.
+    f = encoded(periodic, 10);
+    EXPECT_EQ(NSNT_CAN_OK, nsnt_can_decode(&f, &st, &out).error);
+    f = encoded(periodic, 11);
+    EXPECT_EQ(NSNT_CAN_OK, nsnt_can_decode(&f, &st, &out).error);
+    f = encoded(periodic, 11);
+    EXPECT_EQ(NSNT_CAN_ERR_COUNTER_REPEAT, nsnt_can_decode(&f, &st, &out).error) << "replays stay refused";
+    EXPECT_EQ(3u, st.rejected_counter);
+
+    const uint16_t command = NSNT_CAN_MSG_OPERATOR_COMMAND;
+    f = encoded(command, 0);
+    ASSERT_EQ(NSNT_CAN_OK, nsnt_can_decode(&f, &st, &out).error);
+    for (uint16_t c = 8; c < 12; ++c) {
+        f = encoded(command, c);
+        EXPECT_EQ(NSNT_CAN_ERR_COUNTER_STALE, nsnt_can_decode(&f, &st, &out).error) << "command " << c;
+    }
+    f = encoded(command, 2);
+    EXPECT_EQ(NSNT_CAN_OK, nsnt_can_decode(&f, &st, &out).error) << "the window from the last accepted command";
+}
+
 TEST(CanCodec, OutOfRangeFieldIsRefusedNamingIt)
 {
     struct Case {

@@ -1,15 +1,18 @@
 # The PC side of the CAN link, tools/nsnt_can_bridge.py (docs/can.md):
 #  - can_bridge.timesync: the DSP clock fit on synthetic heartbeats;
+#  - can_bridge.counters: the counter rule on reception (window, replay, re-sync);
 #  - can_bridge.slcan_pty: the operator commands as a separate process over
 #    slcan on a pty, against a peer speaking the slcan text itself;
 #  - can_bridge.lcm_memq: LCM (memq://) <-> the bridge <-> a virtual CAN bus;
 #  - can_bridge.socketcan_vcan: the same over SocketCAN on vcan0; skipped (77)
 #    with the reason where the kernel has no vcan.
-set(bridge_tests can_bridge.timesync can_bridge.slcan_pty can_bridge.lcm_memq can_bridge.socketcan_vcan)
+set(bridge_tests can_bridge.timesync can_bridge.counters can_bridge.slcan_pty can_bridge.lcm_memq can_bridge.socketcan_vcan)
 if(EXISTS "${NSNT_PYTHON}")
   # -p no:cacheprovider: leave no .pytest_cache in the source tree.
   set(pytest "${NSNT_PYTHON}" -m pytest -q -p no:cacheprovider)
   add_test(NAME can_bridge.timesync COMMAND ${pytest} tests/can_bridge/test_timesync.py
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  add_test(NAME can_bridge.counters COMMAND ${pytest} tests/can_bridge/test_counters.py
            WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
   add_test(NAME can_bridge.slcan_pty COMMAND ${pytest} tests/can_bridge/test_slcan_pty.py
            WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")

@@ -32,6 +32,7 @@ nsnt_sim_test(realistic_models_test realistic_models_test.cpp)
 nsnt_sim_test(realistic_loop_test realistic_loop_test.cpp)
 # The simulated CAN bus and the SIL over it (docs/can.md, "The SIL on the bus").
 nsnt_sim_test(can_bus_test can_bus_test.cpp)
+nsnt_sim_test(can_loop_test can_loop_test.cpp)
 # nsnt-config-gen, and the EA file it generated at build time (scenarios/).
 nsnt_sim_test(config_gen_test config_gen_test.cpp)
 target_link_libraries(config_gen_test PRIVATE nsnt_ea_config)

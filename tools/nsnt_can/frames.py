@@ -77,10 +77,14 @@ COUNTER_WINDOW = 3
 class ReceiveCounters:
     """The counter rule on reception (docs/can.md): per message, the first frame
     sets the state, then a counter 1..3 ahead is accepted; a repeat (replay) or
-    any other step (stale) is refused. The state moves only on an accepted frame."""
+    any other step (stale) is refused. The state moves only on an accepted frame,
+    with one exception for the DSP's periodic messages: after a stale frame, the
+    next one whose counter follows it re-syncs (more frames lost than the window
+    takes would otherwise lock the message out for a whole counter cycle)."""
 
     def __init__(self):
         self._last = {}
+        self._resync = {}
 
     def check(self, name, counter):
         last = self._last.get(name)
@@ -89,9 +93,13 @@ class ReceiveCounters:
             if step == 0:
                 raise FrameError(f"{name}: counter {counter} repeated (replayed frame)")
             if step > COUNTER_WINDOW:
-                raise FrameError(f"{name}: counter {counter} after {last}: stale or more than "
-                                 f"{COUNTER_WINDOW - 1} frames lost")
+                candidate = self._resync.get(name)
+                if candidate is None or counter != (candidate + 1) % COUNTER_MODULO:
+                    self._resync[name] = counter
+                    raise FrameError(f"{name}: counter {counter} after {last}: stale or more than "
+                                     f"{COUNTER_WINDOW - 1} frames lost")
         self._last[name] = counter
+        self._resync.pop(name, None)
 
 
 class Counters:

@@ -30,6 +30,8 @@ void nsnt_can_rx_state_init(nsnt_can_rx_state_t *state)
     for (i = 0u; i < NSNT_CAN_MESSAGE_COUNT; ++i) {
         state->synced[i] = 0;
         state->last_counter[i] = 0u;
+        state->resync_pending[i] = 0;
+        state->resync_counter[i] = 0u;
     }
     state->rejected_crc = 0u;
     state->rejected_counter = 0u;
@@ -274,11 +276,24 @@ nsnt_can_result_t nsnt_can_decode(const nsnt_can_frame_t *f, nsnt_can_rx_state_t
                 return refuse(state, NSNT_CAN_ERR_COUNTER_REPEAT, NSNT_CAN_SIG_COUNTER);
             }
             if (step > NSNT_CAN_COUNTER_WINDOW) {
-                return refuse(state, NSNT_CAN_ERR_COUNTER_STALE, NSNT_CAN_SIG_COUNTER);
+                /* A periodic message that lost more frames than the window
+                 * takes would stay locked out for a whole counter cycle: two
+                 * frames in sequence, the stale one and the next, re-sync it.
+                 * A command never re-syncs (its sender steps the counter one
+                 * per command: a jump there is a replay or a stale sender). */
+                const int16_t resync =
+                    (int16_t)(m->is_command == 0 && state->resync_pending[index] != 0 &&
+                              counter == (uint16_t)((state->resync_counter[index] + 1u) % NSNT_CAN_COUNTER_MODULO));
+                if (!resync) {
+                    state->resync_pending[index] = (int16_t)(m->is_command == 0);
+                    state->resync_counter[index] = counter;
+                    return refuse(state, NSNT_CAN_ERR_COUNTER_STALE, NSNT_CAN_SIG_COUNTER);
+                }
             }
         }
         state->synced[index] = 1;
         state->last_counter[index] = counter;
+        state->resync_pending[index] = 0;
     }
     *out = v;
     return result(NSNT_CAN_OK, NSNT_CAN_NO_SIGNAL);

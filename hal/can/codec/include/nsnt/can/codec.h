@@ -121,6 +121,10 @@ typedef struct {
 typedef struct {
     int16_t synced[NSNT_CAN_MESSAGE_COUNT];
     uint16_t last_counter[NSNT_CAN_MESSAGE_COUNT];
+    /* Periodic messages only: 1 after a frame refused as stale, whose
+     * counter is then resync_counter; the next frame one after it re-syncs. */
+    int16_t resync_pending[NSNT_CAN_MESSAGE_COUNT];
+    uint16_t resync_counter[NSNT_CAN_MESSAGE_COUNT];
     uint16_t rejected_crc;     /* NSNT_CAN_ERR_CRC */
     uint16_t rejected_counter; /* NSNT_CAN_ERR_COUNTER_* */
     uint16_t rejected_range;   /* NSNT_CAN_ERR_RANGE, NSNT_CAN_ERR_MUX */
