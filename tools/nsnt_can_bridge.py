@@ -17,7 +17,7 @@ Transports (python-can):
 Examples:
   nsnt_can_bridge.py --interface socketcan --channel can0 bridge
   nsnt_can_bridge.py --interface slcan --channel /dev/ttyACM0 arm
-  nsnt_can_bridge.py --interface socketcan --channel can0 start --trajectory 1
+  nsnt_can_bridge.py --interface socketcan --channel can0 start --trajectory 0
   nsnt_can_bridge.py --interface socketcan --channel can0 set 3 0.25
 
 Exit status of the operator commands: 0 the DSP reports the expected state,
@@ -82,7 +82,7 @@ def parse_args(argv):
     for name, (_, states) in OPERATOR.items():
         o = sub.add_parser(name, help=f"operator_command {name}; expects the DSP {' or '.join(sorted(states))}")
         if name == "start":
-            o.add_argument("--trajectory", type=int, required=True, help="trajectory ID, 0..255")
+            o.add_argument("--trajectory", type=int, required=True, help="trajectory ID, 0..255 (an image runs trajectory 0, its scenario's reference: docs/can.md)")
             o.add_argument("--at-us", type=int,
                            help="DSP clock time [µs] of trajectory time 0 (default: the DSP's clock from its "
                                 "next heartbeat plus --lead-ms)")

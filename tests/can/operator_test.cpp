@@ -35,11 +35,11 @@ protected:
     }
 
     // The PC sends operator_command; the link takes it at in_.now_us.
-    void command(uint16_t cmd, uint32_t start_at_us = 0u)
+    void command(uint16_t cmd, uint32_t start_at_us = 0u, uint16_t trajectory = 0u)
     {
         const nsnt_can_frame_t f = frame(NSNT_CAN_MSG_OPERATOR_COMMAND, ++counter_,
                                          {{NSNT_CAN_SIG_OPERATOR_COMMAND_COMMAND, cmd},
-                                          {NSNT_CAN_SIG_OPERATOR_COMMAND_TRAJECTORY_ID, 3},
+                                          {NSNT_CAN_SIG_OPERATOR_COMMAND_TRAJECTORY_ID, trajectory},
                                           {NSNT_CAN_SIG_OPERATOR_COMMAND_START_AT_US, start_at_us}});
         ASSERT_EQ(nsnt_can_link_receive(&link_, &f, in_.now_us, in_.standstill).error, NSNT_CAN_OK);
     }
@@ -90,13 +90,18 @@ TEST_F(Operator, StartBeforeArmIsRefusedArmThenStartReleasesAtTheStartsPeriod)
     command(NSNT_CAN_COMMAND_ARM);
     EXPECT_EQ(take(&task_).result, NSNT_CAN_OPERATOR_DONE);
     EXPECT_EQ(nsnt_can_operator_state(&op_, &in_), NSNT_CAN_STATE_ARMED);
+    // The image runs trajectory 0 only: another id is refused.
+    command(NSNT_CAN_COMMAND_START, 30000u, 1u);
+    EXPECT_EQ(take(&task_).result, NSNT_CAN_OPERATOR_REFUSED);
+    EXPECT_EQ(op_.starts_refused, 2u);
+    EXPECT_EQ(op_.start_pending, 0);
     // t = 0 at 30 ms: the periods at 10 and 20 ms keep the hold.
     command(NSNT_CAN_COMMAND_START, 30000u);
     const nsnt_can_operator_out_t s = take(&task_);
     EXPECT_EQ(s.result, NSNT_CAN_OPERATOR_DONE);
     EXPECT_EQ(s.release_hold, 0) << "not before the task reaches t = 0";
     EXPECT_EQ(op_.start_at_us, 30000u);
-    EXPECT_EQ(op_.trajectory_id, 3u);
+    EXPECT_EQ(op_.trajectory_id, 0u);
     EXPECT_EQ(period(10000u).release_hold, 0);
     EXPECT_EQ(period(20000u).release_hold, 0);
     EXPECT_EQ(nsnt_can_operator_state(&op_, &in_), NSNT_CAN_STATE_ARMED);
@@ -108,7 +113,7 @@ TEST_F(Operator, StartBeforeArmIsRefusedArmThenStartReleasesAtTheStartsPeriod)
     EXPECT_EQ(nsnt_can_operator_state(&op_, &in_), NSNT_CAN_STATE_RUNNING);
     EXPECT_EQ(period(40000u).release_hold, 0) << "released once";
     EXPECT_EQ(op_.commands_taken, 2u);
-    EXPECT_EQ(op_.commands_refused, 1u);
+    EXPECT_EQ(op_.commands_refused, 2u);
 }
 
 TEST_F(Operator, AStartIsRefusedMovingWithAFaultLatchedOrPendingOrAtATimeTheTaskRefuses)

@@ -707,9 +707,9 @@ TEST_F(HalF28335, AfterBootTheDrivesStayCutUntilArmAndStart)
     EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_ARM), NSNT_CAN_OPERATOR_DONE);
     run_ms(20, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 0) << "armed, not started";
-    pc_deliver(0u, pc_command(++counter_, NSNT_CAN_COMMAND_START, 7u, 2500000u));
+    pc_deliver(0u, pc_command(++counter_, NSNT_CAN_COMMAND_START, 0u, 2500000u));
     EXPECT_EQ(nsnt_f28_hal_operator_step(nullptr), NSNT_CAN_OPERATOR_DONE);
-    EXPECT_EQ(g_nsnt_f28_hal.op.trajectory_id, 7u);
+    EXPECT_EQ(g_nsnt_f28_hal.op.trajectory_id, 0u);
     EXPECT_EQ(g_nsnt_f28_hal.op.start_at_us, 2500000u);
     nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
     run_ms(2, 0.0f);
@@ -857,7 +857,7 @@ TEST_F(HalF28335, StartReleasesTheDrivesAtThePeriodOfStartAtUs)
     };
     EXPECT_EQ(pc_operator(counter_, NSNT_CAN_COMMAND_ARM, &task), NSNT_CAN_OPERATOR_DONE);
     const uint32_t start_at_us = nsnt_hal_time_us() + 37000u; // 3.7 periods ahead
-    pc_deliver(0u, pc_command(++counter_, NSNT_CAN_COMMAND_START, 9u, start_at_us));
+    pc_deliver(0u, pc_command(++counter_, NSNT_CAN_COMMAND_START, 0u, start_at_us));
     EXPECT_EQ(nsnt_f28_hal_operator_step(&task), NSNT_CAN_OPERATOR_DONE);
     int released_after = -1;
     for (int k = 1; k <= 6 && released_after < 0; ++k) {
@@ -875,7 +875,7 @@ TEST_F(HalF28335, StartReleasesTheDrivesAtThePeriodOfStartAtUs)
     nsnt_hal_write_wheel_speeds(5.0f, 5.0f);
     run_ms(2, 0.0f);
     EXPECT_EQ(g_nsnt_f28_hal.drives_enabled, 1);
-    EXPECT_EQ(g_nsnt_f28_hal.op.trajectory_id, 9u);
+    EXPECT_EQ(g_nsnt_f28_hal.op.trajectory_id, 0u);
 }
 
 // A parameter write over eCAN reaches the task at standstill.

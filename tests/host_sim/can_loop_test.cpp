@@ -52,7 +52,8 @@ OperatorAction action(double at_s, OperatorCommand c) {
 }
 
 // Sums a per-message count over the messages one node sends.
-template <typename Get> long sum_from(const RunResult &r, nsnt_can_node_t sender, Get get) {
+template <typename Get>
+long sum_from(const RunResult &r, nsnt_can_node_t sender, Get get) {
     long n = 0;
     for (const auto &[id, m] : r.realistic.can.bus.by_id) {
         const int16_t mi = nsnt_can_message_index(id);

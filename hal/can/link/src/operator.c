@@ -68,8 +68,10 @@ static nsnt_can_operator_result_t start(nsnt_can_operator_t *op, nsnt_control_ta
                                         nsnt_can_operator_out_t *out)
 {
     /* A start restarts the reference at its t = 0: only from standstill,
-     * armed, and with nothing but NOT_ARMED in the way. */
-    int16_t taken = (int16_t)(op->armed && in->standstill && clean(in));
+     * armed, with nothing but NOT_ARMED in the way, and for a trajectory
+     * this image has. */
+    int16_t taken =
+        (int16_t)(op->armed && in->standstill && clean(in) && cmd->trajectory_id < NSNT_CAN_OPERATOR_TRAJECTORIES);
     if (taken && task != NULL) {
         taken = (int16_t)(nsnt_control_task_start(task, cmd->start_at_us) == NSNT_TASK_START_TAKEN);
     }

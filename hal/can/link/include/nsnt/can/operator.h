@@ -38,6 +38,12 @@
 extern "C" {
 #endif
 
+/* The trajectories an image runs: one, the reference of the scenario its
+ * configuration was generated from, id 0. A start naming another id is
+ * refused (starts_refused): the vehicle must not run one trajectory while
+ * the operator believes it runs another. */
+#define NSNT_CAN_OPERATOR_TRAJECTORIES 1u
+
 /* What came of one operator command. */
 typedef enum {
     NSNT_CAN_OPERATOR_IDLE = 0,   /* no command waited */
