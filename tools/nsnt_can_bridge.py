@@ -93,6 +93,11 @@ def parse_args(argv):
     return p.parse_args(argv)
 
 
+def dsp_before(t_us, ref_us):
+    """True when DSP clock time t_us comes before ref_us (32-bit µs clock, wrap-safe)."""
+    return 0 < (ref_us - t_us) % (1 << 32) < (1 << 31)
+
+
 def wait_heartbeat(bus, codec, timeout_s, seen):
     """The next valid heartbeat_dsp (signals, host timestamp) within timeout_s, or None.
     Every other valid frame goes into `seen` (name -> signals)."""
@@ -139,6 +144,10 @@ def operator(args, bus, codec):
     bus.send(can.Message(arbitration_id=codec.message(name).frame_id, data=data, is_extended_id=False))
     print(f"sent {name} {signals} counter {(data[1] & 0x0F)} crc 0x{data[0]:02X}")
     hb = wait_heartbeat(bus, codec, args.timeout, seen)
+    # A start releases the drives at its t = 0 on the DSP clock: until then
+    # the DSP reports armed. Judge the first heartbeat sent at or after it.
+    while hb is not None and args.command == "start" and dsp_before(int(hb[0]["dsp_time_us"]), at_us):
+        hb = wait_heartbeat(bus, codec, args.timeout, seen)
     if hb is None:
         print(f"no heartbeat_dsp within {args.timeout} s: result unknown", file=sys.stderr)
         return EXIT_NO_HEARTBEAT

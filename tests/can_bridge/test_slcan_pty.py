@@ -30,8 +30,8 @@ def slcan_frame(name, values, counter):
     return f"t{msg.frame_id:03X}8{data.hex().upper()}\r".encode()
 
 
-def heartbeat(state, counter=0, corrupt=False):
-    text = bytearray(slcan_frame("heartbeat_dsp", {"state": STATE[state], "dsp_time_us": 4242}, counter))
+def heartbeat(state, counter=0, corrupt=False, dsp_time_us=4242):
+    text = bytearray(slcan_frame("heartbeat_dsp", {"state": STATE[state], "dsp_time_us": dsp_time_us}, counter))
     if corrupt:
         text[5:7] = b"00" if text[5:7] != b"00" else b"11"  # byte 0, the CRC
     return bytes(text)
@@ -117,8 +117,11 @@ def test_successive_commands_step_the_counter(tmp_path):
 
 
 def test_start_and_parameter_write_carry_their_fields(tmp_path):
-    proc, peer = run_cli(tmp_path, [heartbeat("running")], "start", "--trajectory", "7", "--at-us", "123456789")
+    # Before its t = 0 the DSP reports armed; the first heartbeat at or after it decides.
+    replies = [heartbeat("armed", 0, dsp_time_us=123000000), heartbeat("running", 1, dsp_time_us=123456789)]
+    proc, peer = run_cli(tmp_path, replies, "start", "--trajectory", "7", "--at-us", "123456789")
     assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "DSP state: running" in proc.stdout
     name, values, _ = decode(peer.frames[0])
     assert (name, values["command"], values["trajectory_id"], values["start_at_us"]) == \
         ("operator_command", 2, 7, 123456789)
@@ -129,6 +132,13 @@ def test_start_and_parameter_write_carry_their_fields(tmp_path):
     assert name == "parameter_write" and values["parameter_id"] == 3
     assert values["value"] == pytest.approx(-0.25, abs=1e-6)
     assert counter == 0  # each message has its own counter
+
+
+def test_a_start_the_dsp_did_not_take_fails_once_its_time_has_passed(tmp_path):
+    replies = [heartbeat("armed", 0, dsp_time_us=1000), heartbeat("armed", 1, dsp_time_us=2000)]
+    proc, _ = run_cli(tmp_path, replies, "start", "--trajectory", "0", "--at-us", "1500")
+    assert proc.returncode == 1, proc.stdout + proc.stderr
+    assert "expected running" in proc.stderr
 
 
 def test_a_corrupt_heartbeat_is_ignored_and_another_state_fails(tmp_path):
