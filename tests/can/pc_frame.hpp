@@ -1,5 +1,5 @@
 // pc_frame.hpp - encodes the frames a PC sends, for the tests of the DSP
-// side of the link (hal/can/link).
+// side of the link (hal/can/link) and of the backends that run it.
 #pragma once
 
 #include <cstdint>
@@ -13,12 +13,13 @@ extern "C" {
 #include "nsnt/can/messages.h"
 }
 
-// Encodes a PC frame of message mi with counter and the given raw signals.
+// Encodes a PC frame of message mi with counter (taken modulo the counter
+// signal's range, as a sender's counter wraps) and the given raw signals.
 inline nsnt_can_frame_t frame(uint16_t mi, uint16_t counter, std::initializer_list<std::pair<uint16_t, int64_t>> raws)
 {
     nsnt_can_values_t v{};
     v.message = mi;
-    v.raw[NSNT_CAN_SIG_COUNTER] = counter;
+    v.raw[NSNT_CAN_SIG_COUNTER] = counter % (nsnt_can_messages[mi].signals[NSNT_CAN_SIG_COUNTER].raw_max + 1);
     for (const auto &r : raws) {
         v.raw[r.first] = r.second;
     }

@@ -54,25 +54,16 @@ inline void clear_all_registers()
 
 #include <gtest/gtest.h>
 
+#include "../can/pc_frame.hpp"
 #include "nsnt/can/codec.h"
 #include "nsnt/f28335/ecan.h"
 #include "nsnt/f28335/hal_f28335.h"
 
-// Encodes a PC frame of message mi with counter (taken modulo the counter
-// signal's range, as a sender's counter wraps) and raw signal values (codec).
+// A PC frame of message mi with counter and raw signal values (tests/can/pc_frame.hpp).
 inline nsnt_can_frame_t pc_frame(uint16_t mi, uint16_t counter,
                                  std::initializer_list<std::pair<uint16_t, int64_t>> raws)
 {
-    nsnt_can_values_t v{};
-    v.message = mi;
-    v.raw[NSNT_CAN_SIG_COUNTER] = counter % (nsnt_can_messages[mi].signals[NSNT_CAN_SIG_COUNTER].raw_max + 1);
-    for (const auto &r : raws) {
-        v.raw[r.first] = r.second;
-    }
-    nsnt_can_frame_t f{};
-    const nsnt_can_result_t r = nsnt_can_encode(&v, &f);
-    EXPECT_EQ(r.error, NSNT_CAN_OK) << nsnt_can_messages[mi].name << ": " << nsnt_can_error_str(r.error);
-    return f;
+    return frame(mi, counter, raws);
 }
 
 inline nsnt_can_frame_t pc_command(uint16_t counter, uint16_t command, uint16_t trajectory = 0u, uint32_t start_us = 0u)
