@@ -2,12 +2,13 @@
 // firmware's float configuration structs.
 #include "nsnt/sim/scenario.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace nsnt::sim {
 
@@ -23,29 +24,72 @@ std::string ScenarioError::str() const {
     return text + message;
 }
 
+namespace {
+
+// Returns a ParseResult holding the error message about the file at path as a whole.
+ParseResult file_error(const std::string &path, const std::string &message) {
+    ParseResult result;
+    result.error = ScenarioError{path, 0, "", message};
+    return result;
+}
+
+// Closes a descriptor when it goes out of scope.
+struct FdCloser {
+    int fd;
+    ~FdCloser() { ::close(fd); }
+};
+
+} // namespace
+
 ParseResult load_scenario(const std::string &path, const ParseOptions &options) {
-    // On Linux a directory opens as a stream that reads nothing: it would be
-    // reported as "the file is empty".
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-        ParseResult result;
-        result.error = ScenarioError{path, 0, "", "cannot read the file: is a directory"};
-        return result;
+    // Non-blocking, so that a FIFO without a writer is refused below rather than waited on.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+        return file_error(path, std::string("cannot read the file: ") + std::strerror(errno));
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        ParseResult result;
-        result.error = ScenarioError{path, 0, "", std::string("cannot read the file: ") + std::strerror(errno)};
-        return result;
+    const FdCloser closer{fd};
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) {
+        return file_error(path, std::string("cannot read the file: ") + std::strerror(errno));
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) {
-        ParseResult result;
-        result.error = ScenarioError{path, 0, "", "cannot read the file"};
-        return result;
+    // A directory reads as nothing, a FIFO or a device (/dev/zero) may never end.
+    if (S_ISDIR(st.st_mode)) {
+        return file_error(path, "cannot read the file: is a directory");
     }
-    return parse_scenario(text.str(), path, options);
+    if (!S_ISREG(st.st_mode)) {
+        return file_error(path, std::string("cannot read the file: not a regular file (") +
+                                    (S_ISFIFO(st.st_mode)   ? "a FIFO"
+                                     : S_ISCHR(st.st_mode)  ? "a character device"
+                                     : S_ISBLK(st.st_mode)  ? "a block device"
+                                     : S_ISSOCK(st.st_mode) ? "a socket"
+                                                            : "not a file") +
+                                    ")");
+    }
+    const std::string too_big = "the file is larger than " + std::to_string(kMaxScenarioBytes) +
+                                " bytes (kMaxScenarioBytes; a scenario is a few kilobytes)";
+    if (st.st_size > static_cast<off_t>(kMaxScenarioBytes)) {
+        return file_error(path, too_big);
+    }
+    // Read at most one byte past the limit: a file that grows while it is read is refused too.
+    std::string text;
+    char buffer[65536];
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR) {
+            continue;
+        }
+        if (n < 0) {
+            return file_error(path, std::string("cannot read the file: ") + std::strerror(errno));
+        }
+        if (n == 0) {
+            break;
+        }
+        text.append(buffer, static_cast<std::size_t>(n));
+        if (text.size() > kMaxScenarioBytes) {
+            return file_error(path, too_big);
+        }
+    }
+    return parse_scenario(text, path, options);
 }
 
 nsnt_chain_t to_nsnt_chain(const Chain &chain) {

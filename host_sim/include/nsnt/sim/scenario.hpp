@@ -12,6 +12,7 @@ extern "C" {
 #include "nsnt/wheel_pi.h"
 }
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -115,7 +116,16 @@ struct ParseOptions {
 // Never throws for bad input.
 ParseResult parse_scenario(const std::string &yaml_text, const std::string &file, const ParseOptions &options = {});
 
-// Returns the scenario read from path, or the first error (an unreadable file included).
+// The largest scenario file load_scenario reads [bytes]: the paper's files are
+// under 2 kB and a twenty-trailer scenario with long operator and fault lists
+// stays under 100 kB; yaml-cpp holds the whole tree in memory at tens of bytes
+// per input byte, so the limit keeps a wrong file (a log, /dev/zero) from
+// taking gigabytes.
+inline constexpr std::size_t kMaxScenarioBytes = 1024 * 1024;
+
+// Returns the scenario read from path, or the first error: an unreadable file,
+// one that is not a regular file (a directory, a FIFO, a device) or one larger
+// than kMaxScenarioBytes included.
 ParseResult load_scenario(const std::string &path, const ParseOptions &options = {});
 
 // Returns the firmware chain struct for a chain (float, as the controller sees it).
