@@ -1,6 +1,8 @@
 // Reading and checking numbers written by the user; see numbers.hpp.
 #include "numbers.hpp"
 
+#include "echo.hpp"
+
 #include <cfloat>
 #include <charconv>
 #include <cmath>
@@ -11,9 +13,9 @@ namespace nsnt::sim::detail {
 
 namespace {
 
-// Returns text quoted for a message.
+// Returns text quoted for a message (cut to kEchoMaxChars).
 std::string quoted(std::string_view text) {
-    return "'" + std::string(text) + "'";
+    return echo_quoted(text);
 }
 
 // Returns true when text is a plain whole number literal: an optional sign and digits only.

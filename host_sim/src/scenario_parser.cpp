@@ -4,6 +4,7 @@
 // problem found is returned with its key path and line.
 #include "nsnt/sim/scenario.hpp"
 
+#include "echo.hpp"
 #include "number_format.hpp"
 #include "scenario_realistic_parser.hpp"
 #include "yaml_reader.hpp"
@@ -74,14 +75,38 @@ Chain read_chain(const std::string &file, const YAML::Node &list, const YAML::No
         nodes.L.push_back(item.require("L"));
         nodes.Lh.push_back(item.require("Lh"));
     }
+    // The plausible ranges; Lh = 0 is left to nsnt_chain_check, which names assumption A1.
+    for (std::size_t i = 0; i < chain.size(); ++i) {
+        const std::string item_path = path + "[" + std::to_string(i) + "]";
+        detail::read_ranged(file, nodes.L[i], item_path + ".L", nodes.L[i], detail::kVehicleLengthM);
+        if (chain[i].Lh_m != 0.0) {
+            detail::read_ranged(file, nodes.Lh[i], item_path + ".Lh", nodes.Lh[i], detail::kHitchOffsetM);
+        }
+    }
     return chain;
 }
 
-// Throws the error nsnt_chain_check reports for chain, pointing at its key; returns its warnings.
+// Throws unless the gain of chain (detail::kMaxChainGain) stays within its bound, pointing at its key.
+void check_chain_gain(const std::string &file, const Chain &chain, const ChainNodes &nodes) {
+    double gain = 1.0;
+    for (const Trailer &t : chain) {
+        const double ratio = t.L_m / std::fabs(t.Lh_m);
+        gain *= std::fmax(1.0, std::fmax(ratio, 1.0 / ratio));
+    }
+    if (gain > detail::kMaxChainGain) {
+        fail_at(file, nodes.list, nodes.path,
+                "the chain's gain prod max(1, L/|Lh|, |Lh|/L) = " + g9_text(gain) + " exceeds " +
+                    g9_text(detail::kMaxChainGain) +
+                    " (every measurement error reaches the tractor multiplied by it: no vehicle drives it)");
+    }
+}
+
+// Throws the error nsnt_chain_check reports for chain, or the gain's, pointing at its key; returns its warnings.
 uint16_t check_chain(const std::string &file, const Chain &chain, const ChainNodes &nodes) {
     const nsnt_chain_t c = to_nsnt_chain(chain);
     const nsnt_check_t check = nsnt_chain_check(&c);
     if (check.status == NSNT_OK) {
+        check_chain_gain(file, chain, nodes);
         return check.warnings;
     }
     const std::size_t i = check.trailer_index;
@@ -111,13 +136,10 @@ uint16_t check_chain(const std::string &file, const Chain &chain, const ChainNod
 Tractor read_tractor(const MapReader &m) {
     m.restrict({"wheel_radius", "track_width", "max_wheel_speed"});
     Tractor t;
-    t.wheel_radius_m = m.positive_or("wheel_radius", t.wheel_radius_m);
-    t.track_width_m = m.positive_or("track_width", t.track_width_m);
-    t.max_wheel_speed_radps = m.number_or("max_wheel_speed", t.max_wheel_speed_radps);
-    if (t.max_wheel_speed_radps < 0.0) {
-        fail_at(m.file(), m.require("max_wheel_speed"), m.path_of("max_wheel_speed"),
-                "must be >= 0 (0 disables the velocity scaling block), got " + g9_text(t.max_wheel_speed_radps));
-    }
+    t.wheel_radius_m = m.ranged_or("wheel_radius", t.wheel_radius_m, detail::kVehicleLengthM);
+    t.track_width_m = m.ranged_or("track_width", t.track_width_m, detail::kVehicleLengthM);
+    // 0 disables the velocity scaling block.
+    t.max_wheel_speed_radps = m.ranged_or("max_wheel_speed", t.max_wheel_speed_radps, detail::kWheelSpeedLimitRadps);
     return t;
 }
 
@@ -128,16 +150,17 @@ OuterLoop read_outer_loop(const MapReader &m) {
     if (law == "samson") {
         m.restrict({"law", "k0", "xi"}, "for law samson");
         o.law = NSNT_LAW_SAMSON;
-        o.samson.k0_pm2 = m.positive_or("k0", o.samson.k0_pm2);
-        o.samson.xi = m.positive_or("xi", o.samson.xi);
+        o.samson.k0_pm2 = m.ranged_or("k0", o.samson.k0_pm2, detail::kGainK0Pm2);
+        o.samson.xi = m.ranged_or("xi", o.samson.xi, detail::kGainXi);
     } else if (law == "kanayama") {
         m.restrict({"law", "kx", "ky", "ktheta"}, "for law kanayama");
         o.law = NSNT_LAW_KANAYAMA;
-        o.kanayama.kx_ps = m.positive_or("kx", o.kanayama.kx_ps);
-        o.kanayama.ky_pm2 = m.positive_or("ky", o.kanayama.ky_pm2);
-        o.kanayama.ktheta_pm = m.positive_or("ktheta", o.kanayama.ktheta_pm);
+        o.kanayama.kx_ps = m.ranged_or("kx", o.kanayama.kx_ps, detail::kGainKxPs);
+        o.kanayama.ky_pm2 = m.ranged_or("ky", o.kanayama.ky_pm2, detail::kGainKyPm2);
+        o.kanayama.ktheta_pm = m.ranged_or("ktheta", o.kanayama.ktheta_pm, detail::kGainKthetaPm);
     } else {
-        fail_at(m.file(), m.require("law"), m.path_of("law"), "unknown law '" + law + "' (known: samson, kanayama)");
+        fail_at(m.file(), m.require("law"), m.path_of("law"),
+                "unknown law " + detail::echo_quoted(law) + " (known: samson, kanayama)");
     }
     return o;
 }
@@ -154,7 +177,7 @@ Reference read_reference(const MapReader &m) {
         r.kind = NSNT_REF_LINE;
     } else {
         fail_at(m.file(), m.require("kind"), m.path_of("kind"),
-                "unknown reference kind '" + kind + "' (known: lissajous, line)");
+                "unknown reference kind " + detail::echo_quoted(kind) + " (known: lissajous, line)");
     }
     const std::string direction = m.string("direction");
     if (direction == "forward") {
@@ -163,30 +186,24 @@ Reference read_reference(const MapReader &m) {
         r.direction = NSNT_DIR_BACKWARD;
     } else {
         fail_at(m.file(), m.require("direction"), m.path_of("direction"),
-                "must be forward or backward, got '" + direction + "'");
+                "must be forward or backward, got " + detail::echo_quoted(direction));
     }
     if (r.kind == NSNT_REF_LISSAJOUS) {
         LissajousRef &l = r.lissajous;
-        l.ax_m = m.number("ax");
-        l.ay_m = m.number("ay");
-        l.wx_radps = m.number("wx");
-        l.wy_radps = m.number("wy");
-        l.px_rad = m.number_or("px", 0.0);
-        l.py_rad = m.number_or("py", 0.0);
-        l.cx_m = m.number_or("cx", 0.0);
-        l.cy_m = m.number_or("cy", 0.0);
-        for (const char *key : {"ax", "ay"}) {
-            if (m.number(key) < 0.0) {
-                fail_at(m.file(), m.require(key), m.path_of(key),
-                        "amplitude must be >= 0, got " + g9_text(m.number(key)));
-            }
-        }
+        l.ax_m = m.ranged("ax", detail::kAmplitudeM);
+        l.ay_m = m.ranged("ay", detail::kAmplitudeM);
+        l.wx_radps = m.ranged("wx", detail::kPathFrequencyRadps);
+        l.wy_radps = m.ranged("wy", detail::kPathFrequencyRadps);
+        l.px_rad = m.ranged_or("px", 0.0, detail::kAngleRad);
+        l.py_rad = m.ranged_or("py", 0.0, detail::kAngleRad);
+        l.cx_m = m.ranged_or("cx", 0.0, detail::kPositionM);
+        l.cy_m = m.ranged_or("cy", 0.0, detail::kPositionM);
     } else {
         LineRef &l = r.line;
-        l.x0_m = m.number_or("x0", 0.0);
-        l.y0_m = m.number_or("y0", 0.0);
-        l.heading_rad = m.number_or("heading", 0.0);
-        l.speed_mps = m.positive("speed");
+        l.x0_m = m.ranged_or("x0", 0.0, detail::kPositionM);
+        l.y0_m = m.ranged_or("y0", 0.0, detail::kPositionM);
+        l.heading_rad = m.ranged_or("heading", 0.0, detail::kAngleRad);
+        l.speed_mps = m.ranged("speed", detail::kPathSpeedMps);
     }
     return r;
 }
@@ -456,16 +473,16 @@ Scenario read_scenario(const YAML::Node &root, const std::string &file, const Pa
                             std::to_string(s.vehicle.size()) + " trailers");
             }
             for (std::size_t i = 0; i < beta.size(); ++i) {
-                s.initial_beta_rad[i] = detail::read_number(file, beta[i], "initial.beta[" + std::to_string(i) + "]",
-                                                            initial.key_node("beta"));
+                s.initial_beta_rad[i] = detail::read_ranged(file, beta[i], "initial.beta[" + std::to_string(i) + "]",
+                                                            initial.key_node("beta"), detail::kJointAngleRad);
             }
         }
         if (initial.has("pose_offset")) {
             const MapReader offset = initial.child("pose_offset");
             offset.restrict({"theta", "x", "y"});
-            s.pose_offset.theta_rad = offset.number_or("theta", 0.0);
-            s.pose_offset.x_m = offset.number_or("x", 0.0);
-            s.pose_offset.y_m = offset.number_or("y", 0.0);
+            s.pose_offset.theta_rad = offset.ranged_or("theta", 0.0, detail::kAngleRad);
+            s.pose_offset.x_m = offset.ranged_or("x", 0.0, detail::kPositionM);
+            s.pose_offset.y_m = offset.ranged_or("y", 0.0, detail::kPositionM);
         }
     }
 

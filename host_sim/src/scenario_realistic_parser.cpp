@@ -3,6 +3,7 @@
 // the firmware never see one they cannot use.
 #include "scenario_realistic_parser.hpp"
 
+#include "echo.hpp"
 #include "nsnt/sim/model/angles.hpp"
 #include "number_format.hpp"
 #include "numbers.hpp"
@@ -87,15 +88,18 @@ std::vector<Window> read_windows(const MapReader &m, const char *key) {
 MotorParams read_motor(const MapReader &m) {
     m.restrict({"resistance", "inductance", "torque_constant", "rotor_inertia", "no_load_current", "nominal_voltage"});
     MotorParams p;
-    p.resistance_ohm = m.positive_or("resistance", p.resistance_ohm);
-    p.inductance_H = m.positive_or("inductance", p.inductance_H);
-    p.torque_constant_NmpA = m.positive_or("torque_constant", p.torque_constant_NmpA);
-    p.rotor_inertia_kgm2 = m.positive_or("rotor_inertia", p.rotor_inertia_kgm2);
-    p.no_load_current_A = non_negative_or(m, "no_load_current", p.no_load_current_A);
-    p.nominal_voltage_V = m.positive_or("nominal_voltage", p.nominal_voltage_V);
+    p.resistance_ohm = m.ranged_or("resistance", p.resistance_ohm, kResistanceOhm);
+    p.inductance_H = m.ranged_or("inductance", p.inductance_H, kInductanceH);
+    p.torque_constant_NmpA = m.ranged_or("torque_constant", p.torque_constant_NmpA, kTorqueConstantNmpA);
+    p.rotor_inertia_kgm2 = m.ranged_or("rotor_inertia", p.rotor_inertia_kgm2, kRotorInertiaKgm2);
+    p.no_load_current_A = m.ranged_or("no_load_current", p.no_load_current_A, kNoLoadCurrentA);
+    p.nominal_voltage_V = m.ranged_or("nominal_voltage", p.nominal_voltage_V, kVoltageV);
     if (p.no_load_current_A * p.resistance_ohm >= p.nominal_voltage_V) {
-        fail_at(m.file(), m.require("no_load_current"), m.path_of("no_load_current"),
-                "R * no_load_current must be below nominal_voltage (the motor would not turn unloaded)");
+        const char *key = m.has("no_load_current") ? "no_load_current" : "resistance";
+        fail_at(m.file(), m.has(key) ? m.require(key) : m.anchor(), m.path_of(key),
+                "R * no_load_current = " + g9_text(p.no_load_current_A * p.resistance_ohm) +
+                    " V must be below nominal_voltage = " + g9_text(p.nominal_voltage_V) +
+                    " V (the motor would not turn unloaded)");
     }
     return p;
 }
@@ -104,13 +108,9 @@ MotorParams read_motor(const MapReader &m) {
 GearboxParams read_gearbox(const MapReader &m) {
     m.restrict({"ratio", "efficiency", "inertia"});
     GearboxParams g;
-    g.ratio = m.positive_or("ratio", g.ratio);
-    g.efficiency = m.positive_or("efficiency", g.efficiency);
-    if (g.efficiency > 1.0) {
-        fail_at(m.file(), m.require("efficiency"), m.path_of("efficiency"),
-                "must lie in (0, 1], got " + g9_text(g.efficiency));
-    }
-    g.inertia_kgm2 = non_negative_or(m, "inertia", g.inertia_kgm2);
+    g.ratio = m.ranged_or("ratio", g.ratio, kGearRatio);
+    g.efficiency = m.ranged_or("efficiency", g.efficiency, kGearEfficiency);
+    g.inertia_kgm2 = m.ranged_or("inertia", g.inertia_kgm2, kGearInertiaKgm2);
     return g;
 }
 
@@ -118,9 +118,9 @@ GearboxParams read_gearbox(const MapReader &m) {
 LoadParams read_load(const MapReader &m) {
     m.restrict({"mass", "rolling_resistance", "wheel_inertia"});
     LoadParams l;
-    l.mass_kg = non_negative_or(m, "mass", l.mass_kg);
+    l.mass_kg = m.ranged_or("mass", l.mass_kg, kMassKg);
     l.rolling_resistance = in_range_or(m, "rolling_resistance", l.rolling_resistance, 0.0, 1.0);
-    l.wheel_inertia_kgm2 = non_negative_or(m, "wheel_inertia", l.wheel_inertia_kgm2);
+    l.wheel_inertia_kgm2 = m.ranged_or("wheel_inertia", l.wheel_inertia_kgm2, kWheelInertiaKgm2);
     return l;
 }
 
@@ -135,6 +135,10 @@ CameraConfig read_camera(const MapReader &m, double wheel_loop_hz) {
                 "must not exceed drives.wheel_loop_hz = " + g9_text(wheel_loop_hz) +
                     " Hz (frames are taken on its ticks)");
     }
+    if (c.rate_hz < kMinCameraRateHz) {
+        fail_at(m.file(), m.require("rate_hz"), m.path_of("rate_hz"),
+                "must lie in [" + g9_text(kMinCameraRateHz) + ", drives.wheel_loop_hz] Hz, got " + g9_text(c.rate_hz));
+    }
     c.latency_s = non_negative_or(m, "latency", c.latency_s);
     c.jitter_s = non_negative_or(m, "jitter", c.jitter_s);
     if (m.has("jitter_distribution")) {
@@ -145,7 +149,7 @@ CameraConfig read_camera(const MapReader &m, double wheel_loop_hz) {
             c.jitter_distribution = JitterDistribution::gaussian;
         } else {
             fail_at(m.file(), m.require("jitter_distribution"), m.path_of("jitter_distribution"),
-                    "must be uniform or gaussian, got '" + d + "'");
+                    "must be uniform or gaussian, got " + echo_quoted(d));
         }
     }
     const double jitter_reach_s = c.jitter_distribution == JitterDistribution::uniform ? c.jitter_s : 3.0 * c.jitter_s;
@@ -154,11 +158,11 @@ CameraConfig read_camera(const MapReader &m, double wheel_loop_hz) {
                 "the jitter's reach (" + g9_text(jitter_reach_s) + " s) exceeds the latency (" + g9_text(c.latency_s) +
                     " s): a frame would arrive before it was taken");
     }
-    c.sigma_position_m = non_negative_or(m, "sigma_position", c.sigma_position_m);
-    c.sigma_heading_rad = non_negative_or(m, "sigma_heading", c.sigma_heading_rad);
+    c.sigma_position_m = m.ranged_or("sigma_position", c.sigma_position_m, kCameraSigmaM);
+    c.sigma_heading_rad = m.ranged_or("sigma_heading", c.sigma_heading_rad, kCameraSigmaRad);
     c.dropout_probability = in_range_or(m, "dropout_probability", c.dropout_probability, 0.0, 1.0);
     c.outlier_probability = in_range_or(m, "outlier_probability", c.outlier_probability, 0.0, 1.0);
-    c.outlier_magnitude_m = non_negative_or(m, "outlier_magnitude", c.outlier_magnitude_m);
+    c.outlier_magnitude_m = m.ranged_or("outlier_magnitude", c.outlier_magnitude_m, kOutlierMagnitudeM);
     c.outlier_heading_rad = in_range_or(m, "outlier_heading", c.outlier_heading_rad, 0.0, kPi);
     if (m.has("dropouts")) {
         c.dropouts = read_windows<CameraDropout>(m, "dropouts");
@@ -180,8 +184,8 @@ DriveConfig read_drives_section(const MapReader &m, double rate_hz) {
     if (m.has("load")) {
         p.load = read_load(m.child("load"));
     }
-    p.supply_voltage_V = m.positive_or("supply_voltage", p.supply_voltage_V);
-    p.current_limit_A = m.positive_or("current_limit", p.current_limit_A);
+    p.supply_voltage_V = m.ranged_or("supply_voltage", p.supply_voltage_V, kVoltageV);
+    p.current_limit_A = m.ranged_or("current_limit", p.current_limit_A, kCurrentLimitA);
     p.wheel_loop_hz = in_range_or(m, "wheel_loop_hz", p.wheel_loop_hz, 1e-3, 100000.0);
     const double ratio = p.wheel_loop_hz / rate_hz;
     if (ratio < 1.0 - 1e-9 || std::fabs(ratio - std::round(ratio)) > 1e-9 * ratio) {
@@ -238,8 +242,8 @@ SensorConfig read_sensors_section(const MapReader &m, std::size_t n_trailers, do
 WheelLoopConfig read_wheel_loop_section(const MapReader &m) {
     m.restrict({"kp", "ki"});
     WheelLoopConfig w;
-    w.kp_V_per_radps = m.positive_or("kp", w.kp_V_per_radps);
-    w.ki_V_per_rad = non_negative_or(m, "ki", w.ki_V_per_rad);
+    w.kp_V_per_radps = m.ranged_or("kp", w.kp_V_per_radps, kWheelKpVperRadps);
+    w.ki_V_per_rad = m.ranged_or("ki", w.ki_V_per_rad, kWheelKiVperRad);
     return w;
 }
 
@@ -257,12 +261,12 @@ EstimatorConfig read_estimator_section(const MapReader &m) {
     }
     e.gain_position = m.has("gain_position") ? m.number("gain_position") : e.gain_position;
     e.gain_heading = m.has("gain_heading") ? m.number("gain_heading") : e.gain_heading;
-    e.gate_position_m = m.positive_or("gate_position", e.gate_position_m);
-    e.gate_heading_rad = m.positive_or("gate_heading", e.gate_heading_rad);
-    e.gate_growth_mps = non_negative_or(m, "gate_growth", e.gate_growth_mps);
-    e.silence_timeout_s = m.positive_or("silence_timeout", e.silence_timeout_s);
+    e.gate_position_m = m.ranged_or("gate_position", e.gate_position_m, kGatePositionM);
+    e.gate_heading_rad = m.ranged_or("gate_heading", e.gate_heading_rad, kGateHeadingRad);
+    e.gate_growth_mps = m.ranged_or("gate_growth", e.gate_growth_mps, kGateGrowthMps);
+    e.silence_timeout_s = m.ranged_or("silence_timeout", e.silence_timeout_s, kEstimatorTimeS);
     e.latency_compensation = boolean_or(m, "latency_compensation", e.latency_compensation);
-    e.stop_ramp_s = m.positive_or("stop_ramp", e.stop_ramp_s);
+    e.stop_ramp_s = m.ranged_or("stop_ramp", e.stop_ramp_s, kEstimatorTimeS);
     return e;
 }
 
@@ -287,7 +291,7 @@ OperatorAction read_operator_action(const MapReader &a, double duration_s) {
     }
     if (!known) {
         fail_at(a.file(), a.require("command"), a.path_of("command"),
-                "must be arm, start, stop, emergency_stop, rearm or parameter, got '" + name + "'");
+                "must be arm, start, stop, emergency_stop, rearm or parameter, got " + echo_quoted(name));
     }
     switch (out.command) {
     case OperatorCommand::start:
@@ -322,7 +326,7 @@ OperatorAction read_operator_action(const MapReader &a, double duration_s) {
         }
         if (p == nullptr) {
             fail_at(a.file(), a.require("name"), a.path_of("name"),
-                    "is not a writable parameter (" + names + "), got '" + out.parameter + "'");
+                    "is not a writable parameter (" + names + "), got " + echo_quoted(out.parameter));
         }
         // The DSP's table holds the bounds; a write outside them is sent anyway (the DSP refuses
         // and counts it), but one the frame cannot carry is refused here.

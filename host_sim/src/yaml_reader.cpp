@@ -1,6 +1,8 @@
 // Strict typed access to yaml-cpp nodes with key paths and lines; see yaml_reader.hpp.
 #include "yaml_reader.hpp"
 
+#include "echo.hpp"
+#include "number_format.hpp"
 #include "numbers.hpp"
 #include "utf8.hpp"
 
@@ -31,7 +33,7 @@ std::string describe(const YAML::Node &node) {
     case YAML::NodeType::Map:
         return "a map";
     case YAML::NodeType::Scalar:
-        return "'" + node.Scalar() + "'";
+        return echo_quoted(node.Scalar());
     case YAML::NodeType::Undefined:
         break;
     }
@@ -68,6 +70,17 @@ double read_number(const std::string &file, const YAML::Node &node, const std::s
         fail_at(file, node, key, problem);
     }
     return *value;
+}
+
+double read_ranged(const std::string &file, const YAML::Node &node, const std::string &key, const YAML::Node &owner,
+                   const Range &range) {
+    const double value = read_number(file, node, key, owner);
+    if (!in_range(value, range)) {
+        fail_at(file, node, key,
+                std::string(range.magnitude ? "|value| " : "") + "must lie in " + range_text(range) + ", got " +
+                    g9_text(value));
+    }
+    return value;
 }
 
 long read_whole(const std::string &file, const YAML::Node &node, const std::string &key, const YAML::Node &owner,
@@ -116,7 +129,7 @@ MapReader::MapReader(std::string file, const YAML::Node &node, std::string path,
         }
         const std::string key = key_node.Scalar();
         if (find(key.c_str()) != nullptr) {
-            fail_at(file_, key_node, path_of(key.c_str()), "duplicate key");
+            fail_at(file_, key_node, path_of(echo_cut(key).c_str()), "duplicate key");
         }
         entries_.emplace_back(key, it->second);
         key_nodes_.push_back(key_node);
@@ -138,7 +151,7 @@ void MapReader::restrict(std::initializer_list<const char *> allowed, const std:
                 message += " " + context;
             }
             message += " (allowed: " + list + ")";
-            fail_at(file_, key_nodes_[i], path_of(entries_[i].first.c_str()), message);
+            fail_at(file_, key_nodes_[i], path_of(echo_cut(entries_[i].first).c_str()), message);
         }
     }
 }
@@ -201,6 +214,14 @@ double MapReader::positive(const char *key) const {
 
 double MapReader::positive_or(const char *key, double fallback) const {
     return has(key) ? positive(key) : fallback;
+}
+
+double MapReader::ranged(const char *key, const Range &range) const {
+    return read_ranged(file_, require(key), path_of(key), key_node(key), range);
+}
+
+double MapReader::ranged_or(const char *key, double fallback, const Range &range) const {
+    return has(key) ? ranged(key, range) : fallback;
 }
 
 long MapReader::whole(const char *key, long lo, long hi) const {

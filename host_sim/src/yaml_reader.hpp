@@ -4,6 +4,7 @@
 #pragma once
 
 #include "nsnt/sim/scenario.hpp"
+#include "scenario_ranges.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -37,6 +38,10 @@ std::string describe(const YAML::Node &node);
 // Returns node as a finite double that also fits a float, or throws naming key
 // (at owner's line when node is empty). The rules: numbers.hpp.
 double read_number(const std::string &file, const YAML::Node &node, const std::string &key, const YAML::Node &owner);
+
+// Returns node as a number in range, or throws naming key with the range (at owner's line when node is empty).
+double read_ranged(const std::string &file, const YAML::Node &node, const std::string &key, const YAML::Node &owner,
+                   const Range &range);
 
 // Returns node as a whole number in [lo, hi], or throws naming key (at owner's line when node is empty).
 long read_whole(const std::string &file, const YAML::Node &node, const std::string &key, const YAML::Node &owner,
@@ -94,6 +99,12 @@ public:
 
     // Returns the number under key (or fallback), checked to be > 0.
     double positive_or(const char *key, double fallback) const;
+
+    // Returns the number under a required key, checked to lie in range.
+    double ranged(const char *key, const Range &range) const;
+
+    // Returns the number under key (or fallback), checked to lie in range.
+    double ranged_or(const char *key, double fallback, const Range &range) const;
 
     // Returns the whole number in [lo, hi] under a required key.
     long whole(const char *key, long lo, long hi) const;

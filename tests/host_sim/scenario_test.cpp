@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -86,11 +88,13 @@ INSTANTIATE_TEST_SUITE_P(AllFiles, BadScenario, ::testing::ValuesIn(bad_files())
 TEST(BadScenarioCorpus, CoversTheListedCases) {
     // A missing file would silently drop a case from the parameterised test.
     const std::vector<std::string> required = {
-        "unknown_top_key",    "unknown_nested_key",   "wrong_type_string", "wrong_type_map_for_list",
-        "missing_direction",  "negative_duration",    "zero_duration",     "a1_zero_offset",
-        "a3_offset_too_long", "model_count_mismatch", "unknown_law",       "gain_zero",
-        "unknown_kind",       "bad_direction",        "zero_speed_c2",     "nan_value",
-        "too_many_trailers",  "beta_length",          "syntax_error",      "empty"};
+        "unknown_top_key", "unknown_nested_key", "wrong_type_string", "wrong_type_map_for_list", "missing_direction",
+        "negative_duration", "zero_duration", "a1_zero_offset", "a3_offset_too_long", "model_count_mismatch",
+        "unknown_law", "gain_zero", "unknown_kind", "bad_direction", "zero_speed_c2", "nan_value", "too_many_trailers",
+        "beta_length", "syntax_error", "empty",
+        // The plausible ranges, with the magnitudes that used to overflow later.
+        "range_pose_offset_huge", "range_amplitude_huge", "range_offset_tiny", "range_wheel_radius_tiny",
+        "range_motor_constant_tiny", "range_motor_inertia_huge", "echo_long_value_cut"};
     for (const std::string &name : required) {
         EXPECT_TRUE(fs::exists(fs::path(NSNT_BAD_SCENARIO_DIR) / (name + ".yaml"))) << name;
     }
@@ -234,6 +238,66 @@ TEST(Files, DirectoryIsNamedAsSuch) {
     const auto r = load_scenario(NSNT_BAD_SCENARIO_DIR);
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.error.str().find("cannot read the file: is a directory"), std::string::npos) << r.error.str();
+}
+
+TEST(Files, OnlyRegularFilesAreRead) {
+    const auto zero = load_scenario("/dev/zero");
+    ASSERT_FALSE(zero.ok());
+    EXPECT_EQ(zero.error.str(), "/dev/zero: cannot read the file: not a regular file (a character device)");
+    const fs::path fifo = fs::path(testing::TempDir()) / "scenario_test.fifo";
+    fs::remove(fifo);
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    // No writer: a blocking open would wait for ever; the FIFO is refused instead.
+    const auto r = load_scenario(fifo.string());
+    fs::remove(fifo);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error.str(), fifo.string() + ": cannot read the file: not a regular file (a FIFO)");
+}
+
+TEST(Files, AFileUpToTheLimitIsReadOneByteMoreIsRefused) {
+    const fs::path path = fs::path(testing::TempDir()) / "scenario_test_limit.yaml";
+    // A valid scenario padded with a comment to exactly kMaxScenarioBytes.
+    std::string text = valid_text() + "#";
+    text.append(nsnt::sim::kMaxScenarioBytes - text.size(), 'x');
+    ASSERT_EQ(text.size(), nsnt::sim::kMaxScenarioBytes);
+    std::ofstream(path, std::ios::binary) << text;
+    const auto at_limit = load_scenario(path.string());
+    EXPECT_TRUE(at_limit.ok()) << at_limit.error.str();
+    std::ofstream(path, std::ios::binary) << text << "x";
+    const auto over = load_scenario(path.string());
+    fs::remove(path);
+    ASSERT_FALSE(over.ok());
+    EXPECT_EQ(over.error.line, 0);
+    EXPECT_EQ(over.error.str().rfind(path.string() + ": the file is larger than " +
+                                         std::to_string(nsnt::sim::kMaxScenarioBytes) + " bytes",
+                                     0),
+              0u)
+        << over.error.str();
+}
+
+TEST(ErrorText, AnEchoedValueIsCutAt80Characters) {
+    const std::string law(5000, 'k');
+    std::string text = valid_text();
+    text.replace(text.find("law: samson"), 11, "law: " + law);
+    const auto r = parse_scenario(text, "mem.yaml");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error.message, "unknown law '" + law.substr(0, 80) + "...' (known: samson, kanayama)");
+    // A number's text too, and a cut never splits a UTF-8 character.
+    std::string accents;
+    for (int i = 0; i < 100; ++i) {
+        accents += "\xc3\xa9";
+    }
+    const auto u = parse_scenario(valid_text("metrics: {steady_from: " + accents + "}\n"), "mem.yaml");
+    ASSERT_FALSE(u.ok());
+    std::string cut;
+    for (int i = 0; i < 80; ++i) {
+        cut += "\xc3\xa9";
+    }
+    EXPECT_EQ(u.error.message, "expected a number, got '" + cut + "...'");
+    const std::string short_word = "samsonn";
+    text = valid_text();
+    text.replace(text.find("law: samson"), 11, "law: " + short_word);
+    EXPECT_EQ(parse_scenario(text, "mem.yaml").error.message, "unknown law 'samsonn' (known: samson, kanayama)");
 }
 
 TEST(Documents, AnEmptySecondDocumentIsRejectedAtItsMarker) {

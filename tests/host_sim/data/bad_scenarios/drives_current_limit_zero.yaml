@@ -1,4 +1,4 @@
-# expect: drives.current_limit: must be > 0, got '0'
+# expect: drives.current_limit: must lie in [0.001, 10000] A, got 0
 # line: 15
 name: bad
 duration: 10.0

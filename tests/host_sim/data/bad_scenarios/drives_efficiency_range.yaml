@@ -1,4 +1,4 @@
-# expect: drives.gearbox.efficiency: must lie in (0, 1], got 1.2
+# expect: drives.gearbox.efficiency: must lie in [0.01, 1], got 1.2
 # line: 14
 name: bad
 duration: 10.0

@@ -1,4 +1,4 @@
-# expect: controller.outer_loop.xi: must be > 0, got '-1'
+# expect: controller.outer_loop.xi: must lie in (0, 100], got -1
 # line: 13
 name: bad
 duration: 10.0

@@ -1,4 +1,4 @@
-# expect: controller.outer_loop.k0: must be > 0, got '0'
+# expect: controller.outer_loop.k0: must lie in (0, 1000000] 1/m^2, got 0
 # line: 13
 name: bad
 duration: 10.0

@@ -1,4 +1,4 @@
-# expect: reference.speed: must be > 0, got '0'
+# expect: reference.speed: must lie in (0, 50] m/s, got 0
 # line: 14
 name: bad
 duration: 10.0

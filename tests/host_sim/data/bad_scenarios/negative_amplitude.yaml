@@ -1,4 +1,4 @@
-# expect: reference.ax: amplitude must be >= 0, got -0.4
+# expect: reference.ax: must lie in [0, 1000] m, got -0.4
 # line: 14
 name: bad
 duration: 10.0

@@ -1,4 +1,4 @@
-# expect: vehicle.trailers[0].L: trailer length must be > 0, got -0.229 m (trailer 1)
+# expect: vehicle.trailers[0].L: must lie in [0.001, 50] m, got -0.229
 # line: 7
 name: bad
 duration: 10.0

@@ -1,4 +1,4 @@
-# expect: vehicle.tractor.max_wheel_speed: must be >= 0
+# expect: vehicle.tractor.max_wheel_speed: must lie in [0, 1000] rad/s, got
 # line: 10
 name: bad
 duration: 10.0

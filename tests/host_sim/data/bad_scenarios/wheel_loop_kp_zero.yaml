@@ -1,4 +1,4 @@
-# expect: controller.wheel_loop.kp: must be > 0, got '0'
+# expect: controller.wheel_loop.kp: must lie in (0, 1000] V/(rad/s), got 0
 # line: 12
 name: bad
 duration: 10.0
