@@ -2,6 +2,7 @@
 #include "nsnt/sim/sensors/camera.hpp"
 
 #include "nsnt/sim/model/angles.hpp"
+#include "saturate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +28,8 @@ bool Camera::in_dropout_window(double t_s) const {
 }
 
 void Camera::capture(std::int64_t t_us, const Pose &true_pose) {
-    const auto due_us = static_cast<std::int64_t>(std::llround(static_cast<double>(next_frame_) * 1e6 / cfg_.rate_hz));
+    const std::int64_t due_us =
+        detail::saturated_count(std::round(static_cast<double>(next_frame_) * 1e6 / cfg_.rate_hz));
     if (t_us < due_us) {
         return;
     }
@@ -61,7 +63,7 @@ void Camera::capture(std::int64_t t_us, const Pose &true_pose) {
     CameraFrame f;
     f.capture_us = t_us;
     f.delivery_us =
-        std::max(last_delivery_us_, t_us + static_cast<std::int64_t>(std::llround(std::max(0.0, delay_s) * 1e6)));
+        std::max(last_delivery_us_, t_us + detail::saturated_count(std::round(std::max(0.0, delay_s) * 1e6)));
     last_delivery_us_ = f.delivery_us;
     f.pose.x_m = true_pose.x_m + cfg_.sigma_position_m * n_x;
     f.pose.y_m = true_pose.y_m + cfg_.sigma_position_m * n_y;

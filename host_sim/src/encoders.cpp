@@ -2,6 +2,7 @@
 #include "nsnt/sim/sensors/encoders.hpp"
 
 #include "nsnt/sim/model/angles.hpp"
+#include "saturate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +16,8 @@ WheelEncoder::WheelEncoder(long counts_per_rev) {
 }
 
 std::int64_t WheelEncoder::count(double wheel_angle_rad) const {
-    return static_cast<std::int64_t>(std::floor(wheel_angle_rad * counts_per_rad_));
+    // Saturated: a diverging wheel still gives a count, and two counts a defined difference.
+    return detail::saturated_count(std::floor(wheel_angle_rad * counts_per_rad_));
 }
 
 JointEncoder::JointEncoder(int bits, double offset_rad)

@@ -78,7 +78,7 @@ RunResult detail::run_ideal(const Scenario &scenario, const RunOptions &options)
         book.record(k, t_s, s);
 
         plant.step_period(u0);
-        if (book.stopped_non_finite(plant, t_s)) {
+        if (book.stopped_diverged(plant, t_s)) {
             break;
         }
     }

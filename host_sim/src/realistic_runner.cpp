@@ -401,7 +401,7 @@ RunResult run_realistic(const Scenario &scenario, const RunOptions &options) {
         }
         book.record(k, t_s, s);
 
-        if (book.stopped_non_finite(loop.driven().plant(), t_s)) {
+        if (book.stopped_diverged(loop.driven().plant(), t_s)) {
             break;
         }
     }

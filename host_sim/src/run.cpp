@@ -5,6 +5,8 @@
 
 #include "run_book.hpp"
 
+#include "number_format.hpp"
+
 #include "nsnt/sim/model/diff_drive.hpp"
 #include "nsnt/sim/model/plant.hpp"
 
@@ -102,13 +104,28 @@ void RunBook::record(long k, double t_s, const PeriodSample &sample) {
     }
 }
 
-bool RunBook::stopped_non_finite(const Plant &plant, double t_s) {
-    if (plant.state().allFinite()) {
-        return false;
+bool RunBook::stopped_diverged(const Plant &plant, double t_s) {
+    const Eigen::VectorXd &q = plant.state();
+    const std::size_t n = scenario_.vehicle.size();
+    for (Eigen::Index i = 0; i < q.size(); ++i) {
+        const double x = q(i);
+        if (std::isfinite(x) && std::fabs(x) <= kDivergedStateMax) {
+            continue;
+        }
+        // The state is beta_1..beta_N, theta_N, x_N, y_N (Plant::state()).
+        const std::size_t at = static_cast<std::size_t>(i);
+        const std::string name = at < n        ? "beta_" + std::to_string(at + 1)
+                                 : at == n     ? std::string("theta_N")
+                                 : at == n + 1 ? std::string("x_N")
+                                               : std::string("y_N");
+        const char *unit = at <= n ? " rad" : " m";
+        result_.completed = false;
+        result_.stop_reason = "the plant diverged at t = " + detail::g9_text(t_s) + " s: " + name + " = " +
+                              detail::g9_text(x) + unit + " (a run stops beyond +-" +
+                              detail::g9_text(kDivergedStateMax) + ")";
+        return true;
     }
-    result_.completed = false;
-    result_.stop_reason = "the plant state became non-finite at t = " + std::to_string(t_s) + " s";
-    return true;
+    return false;
 }
 
 void RunBook::finish() {

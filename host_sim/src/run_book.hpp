@@ -23,6 +23,12 @@ Twist fill_common_sample(PeriodSample &sample, long k, double t_s, const nsnt_te
 // plant moved by the tractor twist u0; twists: room for N + 1 segment twists.
 void fill_articulation(PeriodSample &sample, const Plant &plant, const Twist &u0, Twist *twists, const Chain &model);
 
+// The largest |entry| of a plant state (beta [rad], theta_N [rad], x_N, y_N
+// [m]) that a run goes on from: 10^12 is far beyond any run the scenario
+// ranges admit (50 m/s for 10^9 s is 5*10^10 m) and far below float's 3.4e38,
+// so that the next period hands the firmware only floats that exist.
+inline constexpr double kDivergedStateMax = 1e12;
+
 // What both loops do with each period once it is computed: metrics, the
 // observer, the optional sample list, progress, and the totals at the end.
 class RunBook {
@@ -33,9 +39,10 @@ public:
     // Records one finished period k at t_s.
     void record(long k, double t_s, const PeriodSample &sample);
 
-    // Returns true, and marks the run stopped, when plant's state after the
-    // period at t_s is no longer finite.
-    bool stopped_non_finite(const Plant &plant, double t_s);
+    // Returns true, and marks the run stopped with the verdict "the plant
+    // diverged", when plant's state after the period at t_s is no longer
+    // finite or some entry of it has left [-kDivergedStateMax, kDivergedStateMax].
+    bool stopped_diverged(const Plant &plant, double t_s);
 
     // Fills the wall time, real-time factor and metrics of the result (and
     // the verdict of a run that did not complete).

@@ -30,6 +30,7 @@ WheelSpeeds Sensors::speeds_since(const DrivenPlant &plant, double dt_s, std::in
                                   std::int64_t &left) const {
     const std::int64_t r = wheel_encoder_.count(plant.right().wheel_angle_rad());
     const std::int64_t l = wheel_encoder_.count(plant.left().wheel_angle_rad());
+    // Both counts saturate at 2^53 (WheelEncoder::count): the difference cannot overflow.
     const double q = wheel_encoder_.rad_per_count() / dt_s;
     const WheelSpeeds w{static_cast<double>(r - right) * q, static_cast<double>(l - left) * q};
     right = r;

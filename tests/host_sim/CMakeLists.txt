@@ -33,6 +33,10 @@ nsnt_sim_test(realistic_loop_test realistic_loop_test.cpp)
 # The simulated CAN bus and the SIL over it (docs/can.md, "The SIL on the bus").
 nsnt_sim_test(can_bus_test can_bus_test.cpp)
 nsnt_sim_test(can_loop_test can_loop_test.cpp)
+# Parameters at the edges of their plausible ranges: accepted, and every run finite or
+# ended by the divergence verdict (host_sim/src/scenario_ranges.hpp, run_book.hpp).
+nsnt_sim_test(extreme_test extreme_test.cpp)
+target_include_directories(extreme_test PRIVATE ${NSNT_SOURCE_DIR}/host_sim/src)
 # nsnt-config-gen, and the EA file it generated at build time (scenarios/).
 nsnt_sim_test(config_gen_test config_gen_test.cpp)
 target_link_libraries(config_gen_test PRIVATE nsnt_ea_config)
@@ -46,8 +50,8 @@ set(cli_script ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh)
 set(cli_env "NSNT_SIM=$<TARGET_FILE:nsnt-sim>" "NSNT_SOURCE_DIR=${NSNT_SOURCE_DIR}"
             "NSNT_BAD_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenarios"
             "NSNT_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli" "NSNT_PYTHON3=${NSNT_PYTHON3}")
-foreach(case help bad_args option_forms lcm_forms bad_scenarios missing_file directory run_out duration_override out_unwritable
-             realistic_out seed_bytes realtime)
+foreach(case help bad_args option_forms lcm_forms bad_scenarios missing_file directory special_files repeated_options
+             end_of_options long_values run_out duration_override out_unwritable realistic_out seed_bytes realtime)
   add_test(NAME nsnt_sim_cli.${case} COMMAND bash ${cli_script} ${case})
   # 77: a case that cannot check everything (no python3) reports itself skipped.
   set_tests_properties(nsnt_sim_cli.${case} PROPERTIES ENVIRONMENT "${cli_env}" LABELS host_sim

@@ -13,7 +13,7 @@ public:
     explicit WheelEncoder(long counts_per_rev);
 
     // Returns the counter value at wheel angle wheel_angle_rad (a quadrature
-    // counter counts the edges passed: floor).
+    // counter counts the edges passed: floor), saturated at +-2^53 (NaN: 0).
     std::int64_t count(double wheel_angle_rad) const;
 
     // Returns the angle of one count [rad].
