@@ -110,6 +110,7 @@ void add_options(CLI::App &app, Args &args) {
         ->check(CLI::Validator(file_name_problem, ""));
     app.add_flag("--quiet", args.quiet, "no progress line, no summary on stdout")->disable_flag_override();
     detail::add_lcm_options(app, args.lcm);
+    detail::options_at_most_once(app);
     app.footer(kExitStatus);
 }
 

@@ -1,6 +1,8 @@
 // CLI11's parse failures as plain sentences; see command_line.hpp.
 #include "command_line.hpp"
 
+#include "echo.hpp"
+
 #include <cstddef>
 #include <cstdlib>
 #include <memory>
@@ -25,7 +27,7 @@ std::string times(std::size_t n) {
 std::string quoted_list(const std::vector<std::string> &values) {
     std::string list;
     for (const std::string &value : values) {
-        list += (list.empty() ? "'" : ", '") + value + "'";
+        list += (list.empty() ? "" : ", ") + echo_quoted(value);
     }
     return list;
 }
@@ -129,16 +131,24 @@ void set_help_style(CLI::App &app, const std::string &arguments) {
     app.set_help_flag("-h,--help", "this text");
 }
 
+void options_at_most_once(CLI::App &app) {
+    for (CLI::Option *option : app.get_options()) {
+        if (option != app.get_help_ptr()) {
+            option->multi_option_policy(CLI::MultiOptionPolicy::Throw);
+        }
+    }
+}
+
 std::string parse_error_sentence(const CLI::App &app, const CLI::ParseError &e) {
     const std::vector<std::string> extra = app.remaining();
     if (!extra.empty() && extra.front().size() > 1 && extra.front()[0] == '-') {
-        return "unknown option '" + extra.front() + "' (try --help)";
+        return "unknown option " + echo_quoted(extra.front()) + " (try --help)";
     }
     if (!extra.empty()) {
         // A word CLI11 could not place after the positional argument took its own.
         const CLI::Option *positional = filled_positional(app);
         if (positional == nullptr) {
-            return "unexpected argument '" + extra.front() + "' (try --help)";
+            return "unexpected argument " + echo_quoted(extra.front()) + " (try --help)";
         }
         std::vector<std::string> values = positional->results();
         for (const std::string &word : extra) {
@@ -178,6 +188,9 @@ std::string parse_error_sentence(const CLI::App &app, const CLI::ParseError &e) 
         const std::size_t allowed = std::strtoul(rest.c_str() + kAtMost.size(), nullptr, 10);
         const CLI::Option *option = app.get_option_no_throw(name);
         const std::size_t count = option != nullptr ? option->results().size() : 0;
+        if (count > allowed && option->get_expected_max() == 0) {
+            return name + " given " + times(count) + ", at most " + times(allowed == 0 ? 1 : allowed);
+        }
         if (count > allowed) {
             return given_too_often(name, option->results(), allowed);
         }

@@ -2,6 +2,8 @@
 // Built with and without LCM, so that the command line is the same in both.
 #include "lcm_options.hpp"
 
+#include "echo.hpp"
+
 #include <array>
 #include <string_view>
 
@@ -27,8 +29,8 @@ std::string url_problem(const std::string &url) {
             return "";
         }
     }
-    return "'" + url +
-           "' is not an LCM URL (expected PROVIDER://..., PROVIDER one of udpm, mpudpm, memq, file, tcpq; "
+    return echo_quoted(url) +
+           " is not an LCM URL (expected PROVIDER://..., PROVIDER one of udpm, mpudpm, memq, file, tcpq; "
            "e.g. " +
            kDefaultUrl + ")";
 }
@@ -47,7 +49,8 @@ void add_lcm_options(CLI::App &app, LcmOptions &options) {
 }
 
 std::vector<std::string> with_default_lcm_url(std::vector<std::string> args) {
-    for (std::size_t i = 0; i < args.size(); ++i) {
+    // After "--" every word is an argument: a scenario may be named --lcm.
+    for (std::size_t i = 0; i < args.size() && args[i] != "--"; ++i) {
         const bool url_follows = i + 1 < args.size() && args[i + 1].find("://") != std::string::npos;
         if (args[i] == "--lcm" && !url_follows) {
             args[i] = std::string("--lcm=") + kDefaultUrl;
@@ -58,6 +61,9 @@ std::vector<std::string> with_default_lcm_url(std::vector<std::string> args) {
 
 std::string empty_lcm_url_problem(const std::vector<std::string> &args) {
     for (const std::string &arg : args) {
+        if (arg == "--") {
+            break;
+        }
         if (arg == "--lcm=") {
             return "--lcm= needs a URL (or give --lcm alone for the default)";
         }

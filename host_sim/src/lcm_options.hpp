@@ -18,12 +18,13 @@ void add_lcm_options(CLI::App &app, LcmOptions &options);
 
 // Returns args (argv without the program name) with each bare --lcm that is not
 // followed by a URL (an argument containing "://") given the default URL as
-// --lcm=URL, so that the argument after it stays a scenario or an option.
+// --lcm=URL, so that the argument after it stays a scenario or an option;
+// words after "--" (the end of the options) are left as they are.
 std::vector<std::string> with_default_lcm_url(std::vector<std::string> args);
 
 // Returns why args (argv without the program name) cannot be parsed for --lcm,
 // or "": "--lcm=" with nothing after the '=' names no URL, and CLI11 would take
-// the next argument as its value.
+// the next argument as its value (words after "--" are arguments, not options).
 std::string empty_lcm_url_problem(const std::vector<std::string> &args);
 
 } // namespace nsnt::sim::detail

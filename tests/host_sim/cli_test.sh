@@ -109,6 +109,61 @@ directory)
     [ "$rc" -eq 2 ] || fail "exited $rc, want 2"
     grep -q "cannot read the file: is a directory" "$work/err" || fail "message: $(cat "$work/err")"
     ;;
+special_files)
+    # Only a regular file is read: /dev/zero would never end, a FIFO never start.
+    sim /dev/zero --ideal
+    [ "$rc" -eq 2 ] || fail "/dev/zero exited $rc, want 2"
+    grep -qF "/dev/zero: cannot read the file: not a regular file (a character device)" "$work/err" ||
+        fail "/dev/zero: $(cat "$work/err")"
+    mkfifo "$work/fifo" || fail "mkfifo"
+    sim "$work/fifo" --ideal
+    [ "$rc" -eq 2 ] || fail "a FIFO exited $rc, want 2"
+    grep -qF "fifo: cannot read the file: not a regular file (a FIFO)" "$work/err" || fail "FIFO: $(cat "$work/err")"
+    # Over 1 MiB: refused before parsing, naming the file.
+    { cat "$ea"; head -c 1048576 /dev/zero | tr '\0' '#'; } >"$work/big.yaml"
+    sim "$work/big.yaml" --ideal
+    [ "$rc" -eq 2 ] || fail "a 1 MiB + file exited $rc, want 2"
+    grep -qF "big.yaml: the file is larger than 1048576 bytes" "$work/err" || fail "big: $(cat "$work/err")"
+    ;;
+repeated_options)
+    # Every option at most once, flags included; the message names it.
+    sim "$ea" --seed 1 --seed 2
+    [ "$rc" -eq 2 ] || fail "--seed twice exited $rc, want 2"
+    [ "$(cat "$work/err")" = "nsnt-sim: --seed given twice ('1', '2'), at most once" ] ||
+        fail "--seed twice: $(cat "$work/err")"
+    for flag in --ideal --quiet --realtime; do
+        sim "$ea" $flag $flag
+        [ "$rc" -eq 2 ] || fail "$flag twice exited $rc, want 2"
+        [ "$(cat "$work/err")" = "nsnt-sim: $flag given twice, at most once" ] || fail "$flag twice: $(cat "$work/err")"
+    done
+    sim "$ea" --duration 1 --out "$work/a" --duration 2
+    [ "$rc" -eq 2 ] || fail "--duration twice exited $rc, want 2"
+    grep -qF -- "--duration given twice" "$work/err" || fail "--duration twice: $(cat "$work/err")"
+    ;;
+end_of_options)
+    # After "--" a word is the scenario, even one that looks like an option.
+    cp "$ea" "$work/--lcm"
+    (cd "$work" && "$NSNT_SIM" --ideal --duration 0.1 --quiet --out run -- --lcm >out 2>err)
+    rc=$?
+    [ "$rc" -eq 0 ] || fail "-- --lcm exited $rc: $(cat "$work/err")"
+    [ -s "$work/run/trace.csv" ] || fail "-- --lcm wrote no trace"
+    cp "$ea" "$work/--quiet"
+    (cd "$work" && "$NSNT_SIM" --ideal --duration 0.1 -- --quiet >out 2>err)
+    rc=$?
+    [ "$rc" -eq 0 ] || fail "-- --quiet exited $rc: $(cat "$work/err")"
+    grep -q "verdict" "$work/out" || fail "the file --quiet was taken as the flag"
+    ;;
+long_values)
+    # A long word is quoted cut at 80 characters with "...".
+    long=$(head -c 5000 /dev/zero | tr '\0' 'x')
+    sim "$ea" "--$long"
+    [ "$rc" -eq 2 ] || fail "a long option exited $rc, want 2"
+    [ "$(wc -c <"$work/err")" -lt 200 ] || fail "the message echoes the whole word: $(wc -c <"$work/err") bytes"
+    grep -qF "...' (try --help)" "$work/err" || fail "long option: $(cat "$work/err")"
+    sim "$ea" --seed "$long"
+    [ "$rc" -eq 2 ] || fail "a long --seed exited $rc, want 2"
+    [ "$(wc -c <"$work/err")" -lt 200 ] || fail "--seed echoes the whole word: $(wc -c <"$work/err") bytes"
+    ;;
 run_out)
     # An ideal run writes the trace columns of the ideal mode, one row per period.
     sim "$ea" --ideal --duration 2.5 --out "$work/run/nested" --quiet
