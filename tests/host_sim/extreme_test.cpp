@@ -92,14 +92,17 @@ const std::string kEaReference =
 // the wheel speed limit and the initial joint angles take the other edge.
 std::string geometry_case(const std::string &name, bool upper) {
     using namespace detail;
-    const auto e = [upper](const Range &r) { return upper ? high(r) : low(r); };
-    const auto other = [upper](const Range &r) { return upper ? low(r) : high(r); };
+    const auto e = [upper](const Range &r) {
+        return upper ? high(r) : low(r);
+    };
+    const auto other = [upper](const Range &r) {
+        return upper ? low(r) : high(r);
+    };
     const int n = NSNT_MAX_TRAILERS;
     return scenario(name,
                     "  trailers: " + trailers(n, e(kVehicleLengthM), e(kHitchOffsetM)) +
-                        "\n  tractor: {wheel_radius: " + num(e(kVehicleLengthM)) +
-                        ", track_width: " + num(e(kVehicleLengthM)) +
-                        ", max_wheel_speed: " + num(other(kWheelSpeedLimitRadps)) + "}\n",
+                        "\n  tractor: {wheel_radius: " + num(e(kVehicleLengthM)) + ", track_width: " +
+                        num(e(kVehicleLengthM)) + ", max_wheel_speed: " + num(other(kWheelSpeedLimitRadps)) + "}\n",
                     kSamson, kEaReference, "initial: {beta: " + repeated(n, other(kJointAngleRad)) + "}\n");
 }
 
@@ -108,20 +111,23 @@ std::string geometry_case(const std::string &name, bool upper) {
 // takes the other edge: R I0 must stay below the nominal voltage.
 std::string drives_case(const std::string &name, bool upper) {
     using namespace detail;
-    const auto e = [upper](const Range &r) { return num(upper ? high(r) : low(r)); };
-    const std::string controller = kSamson + "  wheel_loop: {kp: " + e(kWheelKpVperRadps) +
-                                   ", ki: " + e(kWheelKiVperRad) + "}\n  estimator: {gate_position: " +
-                                   e(kGatePositionM) + ", gate_heading: " + e(kGateHeadingRad) +
-                                   ", gate_growth: " + e(kGateGrowthMps) + ", silence_timeout: " +
-                                   e(kEstimatorTimeS) + ", stop_ramp: " + e(kEstimatorTimeS) + "}\n";
-    const std::string drives =
-        "drives:\n  motor: {resistance: " + e(kResistanceOhm) + ", inductance: " + e(kInductanceH) +
-        ", torque_constant: " + e(kTorqueConstantNmpA) + ", rotor_inertia: " + e(kRotorInertiaKgm2) +
-        ", no_load_current: " + num(upper ? low(kNoLoadCurrentA) : high(kNoLoadCurrentA)) +
-        ", nominal_voltage: " + e(kVoltageV) + "}\n  gearbox: {ratio: " + e(kGearRatio) +
-        ", efficiency: " + e(kGearEfficiency) + ", inertia: " + e(kGearInertiaKgm2) + "}\n  load: {mass: " +
-        e(kMassKg) + ", rolling_resistance: " + (upper ? "1" : "0") + ", wheel_inertia: " + e(kWheelInertiaKgm2) +
-        "}\n  supply_voltage: " + e(kVoltageV) + "\n  current_limit: " + e(kCurrentLimitA) + "\n";
+    const auto e = [upper](const Range &r) {
+        return num(upper ? high(r) : low(r));
+    };
+    const std::string controller =
+        kSamson + "  wheel_loop: {kp: " + e(kWheelKpVperRadps) + ", ki: " + e(kWheelKiVperRad) +
+        "}\n  estimator: {gate_position: " + e(kGatePositionM) + ", gate_heading: " + e(kGateHeadingRad) +
+        ", gate_growth: " + e(kGateGrowthMps) + ", silence_timeout: " + e(kEstimatorTimeS) +
+        ", stop_ramp: " + e(kEstimatorTimeS) + "}\n";
+    const std::string drives = "drives:\n  motor: {resistance: " + e(kResistanceOhm) +
+                               ", inductance: " + e(kInductanceH) + ", torque_constant: " + e(kTorqueConstantNmpA) +
+                               ", rotor_inertia: " + e(kRotorInertiaKgm2) +
+                               ", no_load_current: " + num(upper ? low(kNoLoadCurrentA) : high(kNoLoadCurrentA)) +
+                               ", nominal_voltage: " + e(kVoltageV) + "}\n  gearbox: {ratio: " + e(kGearRatio) +
+                               ", efficiency: " + e(kGearEfficiency) + ", inertia: " + e(kGearInertiaKgm2) +
+                               "}\n  load: {mass: " + e(kMassKg) + ", rolling_resistance: " + (upper ? "1" : "0") +
+                               ", wheel_inertia: " + e(kWheelInertiaKgm2) + "}\n  supply_voltage: " + e(kVoltageV) +
+                               "\n  current_limit: " + e(kCurrentLimitA) + "\n";
     // The camera: at the fast loop's rate with every frame an outlier, or at its slowest, exact and on time.
     const std::string sensors =
         upper ? "sensors:\n  wheel_encoder: {counts_per_rev: 1000000000}\n"
