@@ -362,6 +362,9 @@ void read_realistic_sections(const std::string &file, const MapReader &top, cons
     if (top.has("can")) {
         realistic.can = detail::read_can_section(top.child("can"), s.duration_s);
     }
+    if (top.has("faults")) {
+        realistic.faults = detail::read_faults_section(top, s.duration_s, s.vehicle.size(), realistic.can.enabled);
+    }
     // The firmware's own checks on what it will be given, so that a run never starts with a refused config.
     const nsnt_wheel_pi_cfg_t pi = wheel_pi_cfg(s);
     if (nsnt_wheel_pi_check(&pi).status != NSNT_OK) {
@@ -388,8 +391,8 @@ Scenario read_scenario(const YAML::Node &root, const std::string &file, const Pa
                 "not a scenario key; the wheel drives (motor, gearbox, load, supply, current limit) are configured "
                 "under drives");
     }
-    top.restrict(
-        {"name", "duration", "vehicle", "controller", "reference", "initial", "metrics", "drives", "sensors", "can"});
+    top.restrict({"name", "duration", "vehicle", "controller", "reference", "initial", "metrics", "drives", "sensors",
+                  "can", "faults"});
 
     Scenario s;
     s.file = file;

@@ -12,9 +12,12 @@ extern "C" {
 #include "nsnt/pose_estimator.h"
 }
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <string>
+#include <utility>
 
 namespace nsnt::sim::detail {
 
@@ -376,4 +379,123 @@ std::string camera_history_problem(const CameraConfig &camera, double rate_hz) {
            g9_text(history_s) + " s = NSNT_EST_HISTORY - 2 control periods): no frame could be fused";
 }
 
+namespace {
+
+// Returns the value of key, which must be one of the names of table, or fails naming them.
+template <typename Table>
+auto one_of(const MapReader &m, const char *key, const Table &table) -> decltype(std::begin(table)->second) {
+    const std::string name = m.string(key);
+    std::string names;
+    for (const auto &entry : table) {
+        if (name == entry.first) {
+            return entry.second;
+        }
+        names += names.empty() ? "" : ", ";
+        names += entry.first;
+    }
+    fail_at(m.file(), m.require(key), m.path_of(key), "must be one of " + names + ", got '" + name + "'");
+}
+
+// Returns one entry of faults:.
+FaultInjection read_fault(const MapReader &f, double duration_s, std::size_t n_trailers, bool can_enabled) {
+    static const auto kKinds = [] {
+        std::array<std::pair<const char *, FaultKind>, std::size(kFaultKinds)> table{};
+        for (std::size_t i = 0; i < table.size(); ++i) {
+            table[i] = {fault_kind_name(kFaultKinds[i]), kFaultKinds[i]};
+        }
+        return table;
+    }();
+    static const std::pair<const char *, WheelSide> kWheels[] = {{"right", WheelSide::right},
+                                                                 {"left", WheelSide::left}};
+    static const std::pair<const char *, EncoderFault> kWheelModes[] = {{"stuck", EncoderFault::stuck},
+                                                                        {"garbled", EncoderFault::garbled}};
+    static const std::pair<const char *, EncoderFault> kJointModes[] = {{"stale", EncoderFault::stale},
+                                                                        {"invalid", EncoderFault::invalid}};
+    FaultInjection out;
+    out.kind = one_of(f, "kind", kKinds);
+    switch (out.kind) {
+    case FaultKind::camera_silent:
+        f.restrict({"kind", "at", "duration"}, "for kind camera_silent");
+        break;
+    case FaultKind::wheel_encoder:
+        f.restrict({"kind", "at", "duration", "wheel", "mode"}, "for kind wheel_encoder");
+        out.wheel = one_of(f, "wheel", kWheels);
+        out.mode = one_of(f, "mode", kWheelModes);
+        break;
+    case FaultKind::joint_encoder:
+        f.restrict({"kind", "at", "duration", "joint", "mode"}, "for kind joint_encoder");
+        out.joint = static_cast<std::size_t>(f.whole("joint", 1, static_cast<long>(n_trailers)) - 1);
+        out.mode = one_of(f, "mode", kJointModes);
+        break;
+    case FaultKind::clock_step: {
+        f.restrict({"kind", "at", "step_us"}, "for kind clock_step (it happens once)");
+        // Within half the 32-bit microsecond clock's range: a larger jump is a smaller one the other way.
+        const long step_us = f.whole("step_us", -2147483647L, 2147483647L);
+        if (step_us == 0) {
+            fail_at(f.file(), f.require("step_us"), f.path_of("step_us"), "must not be 0 (no step)");
+        }
+        out.clock_step_us = step_us;
+        break;
+    }
+    case FaultKind::task_overrun:
+        f.restrict({"kind", "at"}, "for kind task_overrun (it happens once)");
+        break;
+    case FaultKind::can_corruption:
+        f.restrict({"kind", "at", "duration", "rate"}, "for kind can_corruption");
+        if (!can_enabled) {
+            fail_at(f.file(), f.require("kind"), f.path_of("kind"),
+                    "needs the CAN link (can.enabled is false: camera poses bypass the bus)");
+        }
+        out.rate = in_range_or(f, "rate", 0.0, 0.0, 1.0);
+        if (!f.has("rate") || out.rate <= 0.0) {
+            fail_at(f.file(), f.has("rate") ? f.require("rate") : f.anchor(), f.path_of("rate"),
+                    "is required, in (0, 1] (the probability a frame is corrupted)");
+        }
+        break;
+    }
+    if (!f.has("at")) {
+        fail_at(f.file(), f.anchor(), f.path_of("at"), "is required (when the fault begins) [s]");
+    }
+    out.at_s = in_range_or(f, "at", 0.0, 0.0, duration_s);
+    out.duration_s = f.has("duration") ? f.positive("duration") : HUGE_VAL;
+    return out;
+}
+
+} // namespace
+
+std::vector<FaultInjection> read_faults_section(const MapReader &top, double duration_s, std::size_t n_trailers,
+                                                bool can_enabled) {
+    std::vector<FaultInjection> out;
+    const YAML::Node &list =
+        expect_sequence(top.file(), top.require("faults"), top.path_of("faults"), top.key_node("faults"));
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        const MapReader f(top.file(), list[i], top.path_of("faults") + "[" + std::to_string(i) + "]",
+                          where(list[i], top.key_node("faults")));
+        out.push_back(read_fault(f, duration_s, n_trailers, can_enabled));
+    }
+    return out;
+}
+
 } // namespace nsnt::sim::detail
+
+namespace nsnt::sim {
+
+const char *fault_kind_name(FaultKind kind) {
+    switch (kind) {
+    case FaultKind::camera_silent:
+        return "camera_silent";
+    case FaultKind::wheel_encoder:
+        return "wheel_encoder";
+    case FaultKind::joint_encoder:
+        return "joint_encoder";
+    case FaultKind::clock_step:
+        return "clock_step";
+    case FaultKind::task_overrun:
+        return "task_overrun";
+    case FaultKind::can_corruption:
+        return "can_corruption";
+    }
+    return "unknown";
+}
+
+} // namespace nsnt::sim

@@ -1,5 +1,5 @@
 // scenario_realistic_parser.hpp - the realistic-mode sections of a scenario file
-// (drives:, sensors:, can:, controller.wheel_loop, controller.estimator), read as
+// (drives:, sensors:, can:, faults:, controller.wheel_loop, controller.estimator), read as
 // strictly as the rest. Internal to nsnt_sim; scenario_parser.cpp calls them.
 #pragma once
 
@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace nsnt::sim::detail {
 
@@ -33,5 +34,11 @@ CanConfig read_can_section(const MapReader &can, double duration_s);
 // Returns why the camera's delay reaches past what the estimator keeps (it could
 // never fuse a frame) at control rate rate_hz, or "" when it fits.
 std::string camera_history_problem(const CameraConfig &camera, double rate_hz);
+
+// Returns the list faults: of top (each entry checked: its kind's keys only,
+// at in [0, duration_s], joint in 1..n_trailers, can_corruption only when
+// can_enabled).
+std::vector<FaultInjection> read_faults_section(const MapReader &top, double duration_s, std::size_t n_trailers,
+                                                bool can_enabled);
 
 } // namespace nsnt::sim::detail

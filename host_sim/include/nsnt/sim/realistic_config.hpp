@@ -8,6 +8,7 @@
 
 #include "nsnt/sim/model/chain.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -103,6 +104,12 @@ struct CanOutage {
     double duration_s = 0.0; // are not transmitted (a pulled cable) [s], > 0
 };
 
+struct CanCorruptionWindow {
+    double start_s = 0.0;    // frames whose transmission ends in [start, start + duration)
+    double duration_s = 0.0; // are corrupted with probability rate [s], > 0 (may be +infinity)
+    double rate = 0.0;       // per frame, in [0, 1]
+};
+
 // The faults and the rate of the simulated bus.
 struct CanBusConfig {
     double bitrate_bps = 1e6;     // the robot's bus: 1 Mbit/s
@@ -110,6 +117,7 @@ struct CanBusConfig {
     double corruption_rate = 0.0; // per frame: one data bit flipped where the bus CRC does not see it, in [0, 1]
     double replay_rate = 0.0;     // per frame: the same bytes delivered once more right after, in [0, 1]
     std::vector<CanOutage> outages;
+    std::vector<CanCorruptionWindow> corruption_windows; // replace corruption_rate inside each window
 };
 
 // What the operator sends (operator_command and parameter_write, docs/can.md).
@@ -144,6 +152,50 @@ struct CanConfig {
     };
 };
 
+// What an injected fault does (faults: in docs/scenarios.md), realistic mode only.
+enum class FaultKind {
+    camera_silent, // no camera frame reaches the DSP from at_s on
+    wheel_encoder, // one wheel encoder stuck (its count frozen) or garbled (random counts)
+    joint_encoder, // one joint encoder stale (its reading frozen) or invalid (no reading: NaN)
+    clock_step,    // the DSP's HAL clock jumps by clock_step_us at at_s, for good
+    task_overrun,  // the deadline monitor raises NSNT_TARGET_FAULT_TASK_OVERRUN once at at_s
+    can_corruption // the bus flips one payload bit of a frame with probability rate
+};
+
+// The kinds, for iterating over them.
+constexpr FaultKind kFaultKinds[] = {FaultKind::camera_silent, FaultKind::wheel_encoder, FaultKind::joint_encoder,
+                                     FaultKind::clock_step,    FaultKind::task_overrun,  FaultKind::can_corruption};
+
+// Returns the name of kind in a scenario's faults: ("camera_silent", ...).
+const char *fault_kind_name(FaultKind kind);
+
+enum class WheelSide {
+    right,
+    left
+};
+
+enum class EncoderFault {
+    stuck,   // wheel: the count stays at its value at at_s
+    garbled, // wheel: each reading is the true count plus a random offset
+    stale,   // joint: the reading stays at its value at at_s
+    invalid  // joint: the reading is not a number
+};
+
+// One entry of faults:. Active over [at_s, at_s + duration_s); for good when
+// duration_s is absent (infinity). A clock step and an overrun happen once.
+struct FaultInjection {
+    FaultKind kind = FaultKind::camera_silent;
+    double at_s = 0.0;                       // when it begins [s]
+    double duration_s = 0.0;                 // how long it lasts [s], > 0; +infinity: for good
+    WheelSide wheel = WheelSide::right;      // wheel_encoder
+    EncoderFault mode = EncoderFault::stuck; // wheel_encoder, joint_encoder
+    std::size_t joint = 0;                   // joint_encoder: 0-based index (the scenario's "joint" is 1-based)
+    std::int64_t clock_step_us = 0;          // clock_step: the jump, != 0 [us]
+    double rate = 0.0;                       // can_corruption: per frame, in (0, 1]
+    // Returns true when the fault acts at time t_s.
+    bool active_at(double t_s) const { return t_s >= at_s && t_s - at_s < duration_s; }
+};
+
 // Everything the realistic mode adds to a scenario.
 struct RealisticConfig {
     DriveConfig drives;
@@ -151,6 +203,7 @@ struct RealisticConfig {
     WheelLoopConfig wheel_loop;
     EstimatorConfig estimator;
     CanConfig can;
+    std::vector<FaultInjection> faults; // faults:, in the file's order
 };
 
 } // namespace nsnt::sim
