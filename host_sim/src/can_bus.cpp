@@ -99,6 +99,16 @@ bool CanBus::in_outage(std::int64_t t_ns) const {
     });
 }
 
+double CanBus::corruption_rate_at(std::int64_t t_ns) const {
+    for (const CanCorruptionWindow &w : cfg_.corruption_windows) {
+        const double t_s = static_cast<double>(t_ns) * 1e-9;
+        if (t_s >= w.start_s && t_s - w.start_s < w.duration_s) {
+            return w.rate;
+        }
+    }
+    return cfg_.corruption_rate;
+}
+
 void CanBus::log_frame(const nsnt_can_frame_t &f, std::int64_t end_ns) {
     if (log_ == nullptr) {
         return;
@@ -116,7 +126,8 @@ void CanBus::finish(const Pending &p, std::int64_t end_ns, const Deliver &delive
     CanIdStats &st = stats_.by_id[p.frame.id];
     nsnt_can_frame_t wire = p.frame;
     // A flipped payload bit past the bus CRC: the wire (and the log) carry it.
-    if (cfg_.corruption_rate > 0.0 && corruption_.bernoulli(cfg_.corruption_rate) && wire.dlc > 0) {
+    const double corruption_rate = corruption_rate_at(end_ns);
+    if (corruption_rate > 0.0 && corruption_.bernoulli(corruption_rate) && wire.dlc > 0) {
         const int bit = static_cast<int>(corruption_.uniform01() * 8.0 * wire.dlc);
         wire.data[bit / 8] = static_cast<uint16_t>(wire.data[bit / 8] ^ (1u << (bit % 8)));
         ++st.corrupted;

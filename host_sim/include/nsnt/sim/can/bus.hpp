@@ -4,7 +4,8 @@
 // included), arbitration by identifier when the bus goes idle (the lowest
 // waiting identifier wins), and the faults a scenario asks for (can: in
 // docs/scenarios.md): frames lost at their receiver, a payload bit flipped
-// past the bus's own CRC, a frame replayed, outage windows with no traffic.
+// past the bus's own CRC (at a rate, or another rate in a window), a frame
+// replayed, outage windows with no traffic.
 // Every frame on the wire can be written in candump's log format.
 #pragma once
 
@@ -89,6 +90,9 @@ private:
     };
 
     bool in_outage(std::int64_t t_ns) const;
+    // Returns the corruption probability of a frame that ends at t_ns: the
+    // first corruption window holding it, else corruption_rate.
+    double corruption_rate_at(std::int64_t t_ns) const;
     void finish(const Pending &p, std::int64_t end_ns, const Deliver &deliver);
     void log_frame(const nsnt_can_frame_t &f, std::int64_t end_ns);
 
