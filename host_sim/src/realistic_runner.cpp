@@ -35,6 +35,7 @@ extern "C" {
 #include <cstdio>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -106,6 +107,144 @@ private:
     long saturated_ = 0, outputs_ = 0;
 };
 
+// Plays the scenario's faults: into the loop and watches what the firmware
+// makes of each (docs/scenarios.md, "faults:").
+class FaultPlayer {
+public:
+    explicit FaultPlayer(const std::vector<FaultInjection> &faults) : held_rad_(faults.size()), raised_(faults.size()) {
+        for (const FaultInjection &f : faults) {
+            FaultReport r;
+            r.fault = f;
+            reports_.push_back(r);
+        }
+    }
+
+    // Returns the bus configuration with the can_corruption faults as its corruption windows.
+    static CanBusConfig bus_config(const CanBusConfig &bus, const std::vector<FaultInjection> &faults) {
+        CanBusConfig out = bus;
+        for (const FaultInjection &f : faults) {
+            if (f.kind == FaultKind::can_corruption) {
+                out.corruption_windows.push_back(CanCorruptionWindow{f.at_s, f.duration_s, f.rate});
+            }
+        }
+        return out;
+    }
+
+    // Returns how far the DSP's clock is off simulation time at t_us [us]: the clock steps so far.
+    std::int64_t clock_offset_us(std::int64_t t_us) {
+        std::int64_t offset_us = 0;
+        for (FaultReport &r : reports_) {
+            if (r.fault.kind == FaultKind::clock_step && seconds(t_us) >= r.fault.at_s) {
+                offset_us += r.fault.clock_step_us;
+                mark_injected(r, t_us);
+            }
+        }
+        return offset_us;
+    }
+
+    // Returns true when a camera frame delivered at t_us is withheld (camera_silent), counting it.
+    bool camera_withheld(std::int64_t t_us) {
+        for (FaultReport &r : reports_) {
+            if (r.fault.kind == FaultKind::camera_silent && r.fault.active_at(seconds(t_us))) {
+                mark_injected(r, t_us);
+                ++r.camera_frames_withheld;
+                return true;
+            }
+        }
+        return false;
+    }
+
+    // Sets the wheel encoder faults of sensors that act at t_us.
+    void apply_wheel_faults(std::int64_t t_us, Sensors &sensors) {
+        std::optional<EncoderFault> right, left;
+        for (FaultReport &r : reports_) {
+            if (r.fault.kind == FaultKind::wheel_encoder && r.fault.active_at(seconds(t_us))) {
+                mark_injected(r, t_us);
+                (r.fault.wheel == WheelSide::right ? right : left) = r.fault.mode;
+            }
+        }
+        sensors.set_wheel_fault(WheelSide::right, right);
+        sensors.set_wheel_fault(WheelSide::left, left);
+    }
+
+    // Applies the joint encoder faults that act at t_us to the readings beta_rad.
+    void apply_joint_faults(std::int64_t t_us, double *beta_rad) {
+        for (std::size_t i = 0; i < reports_.size(); ++i) {
+            FaultReport &r = reports_[i];
+            if (r.fault.kind != FaultKind::joint_encoder || !r.fault.active_at(seconds(t_us))) {
+                held_rad_[i].reset();
+                continue;
+            }
+            mark_injected(r, t_us);
+            double &beta = beta_rad[r.fault.joint];
+            if (r.fault.mode == EncoderFault::invalid) {
+                beta = std::nan("");
+            } else {
+                if (!held_rad_[i]) {
+                    held_rad_[i] = beta;
+                }
+                beta = *held_rad_[i];
+            }
+        }
+    }
+
+    // Returns the target fault bits the robot's deadline monitor raises at t_us (task_overrun, once).
+    std::uint16_t target_faults_due(std::int64_t t_us) {
+        std::uint16_t bits = 0;
+        for (std::size_t i = 0; i < reports_.size(); ++i) {
+            FaultReport &r = reports_[i];
+            if (r.fault.kind == FaultKind::task_overrun && raised_[i] == 0 && seconds(t_us) >= r.fault.at_s) {
+                raised_[i] = 1;
+                mark_injected(r, t_us);
+                bits = static_cast<std::uint16_t>(bits | NSNT_TARGET_FAULT_TASK_OVERRUN);
+            }
+        }
+        return bits;
+    }
+
+    // Marks every fault that has begun by t_us as injected (a tick's time).
+    void note_time(std::int64_t t_us) {
+        for (FaultReport &r : reports_) {
+            if (seconds(t_us) >= r.fault.at_s) {
+                mark_injected(r, t_us);
+            }
+        }
+    }
+
+    // Watches period t_s (sample s; at_rest: the true tractor stands) for every fault injected by then.
+    void observe(double t_s, const PeriodSample &s, bool at_rest) {
+        for (FaultReport &r : reports_) {
+            if (r.injected_t_s < 0.0 || t_s < r.injected_t_s) {
+                continue;
+            }
+            r.core_bits = static_cast<std::uint16_t>(r.core_bits | s.faults);
+            r.target_bits = static_cast<std::uint16_t>(r.target_bits | s.target_faults);
+            if (r.detected_t_s < 0.0 && (s.faults != 0u || s.target_faults != 0u || s.status != NSNT_OK)) {
+                r.detected_t_s = t_s;
+                r.detected_status = s.status;
+            }
+            if (r.at_rest_t_s < 0.0 && at_rest) {
+                r.at_rest_t_s = t_s;
+            }
+        }
+    }
+
+    const std::vector<FaultReport> &reports() const { return reports_; }
+
+private:
+    static double seconds(std::int64_t t_us) { return static_cast<double>(t_us) * 1e-6; }
+
+    static void mark_injected(FaultReport &r, std::int64_t t_us) {
+        if (r.injected_t_s < 0.0) {
+            r.injected_t_s = seconds(t_us);
+        }
+    }
+
+    std::vector<FaultReport> reports_;
+    std::vector<std::optional<double>> held_rad_; // joint_encoder stale: the reading it froze at, per fault
+    std::vector<char> raised_;                    // task_overrun: 1 once raised, per fault
+};
+
 // The realistic closed loop; one instance per run, everything sized in the constructor.
 class RealisticLoop {
 public:
@@ -113,11 +252,12 @@ public:
         : s_(scenario), driven_(scenario), sensors_(scenario, seed), n_(scenario.vehicle.size()),
           ticks_per_period_(static_cast<int>(std::lround(scenario.realistic.drives.wheel_loop_hz / scenario.rate_hz))),
           period_s_(1.0 / scenario.rate_hz), tick_s_(1.0 / scenario.realistic.drives.wheel_loop_hz),
-          twists_(scenario.vehicle.size() + 1, Twist::Zero()) {
+          twists_(scenario.vehicle.size() + 1, Twist::Zero()), faults_(scenario.realistic.faults) {
         sample_.n_trailers = n_;
         sample_.realistic = true;
         if (scenario.realistic.can.enabled) {
-            bus_ = std::make_unique<CanBus>(scenario.realistic.can.bus, seed);
+            bus_ = std::make_unique<CanBus>(
+                FaultPlayer::bus_config(scenario.realistic.can.bus, scenario.realistic.faults), seed);
             bus_->log_to(can_log);
             pc_ = std::make_unique<PcNode>(scenario.realistic.can);
         }
@@ -162,9 +302,11 @@ public:
     // Runs control period k (steps 1 and 2 of the file comment) and fills the sample.
     void control(nsnt_control_task_t &task, long k) {
         const std::int64_t t_us = time_us(k * ticks_per_period_);
-        nsnt_hal_host_set_time_us(hal_clock(t_us));
+        nsnt_hal_host_set_time_us(dsp_clock(t_us));
         const double *beta = driven_.plant().beta_rad();
         sensors_.read_joints(beta, sample_.beta_meas_rad.data());
+        faults_.apply_joint_faults(t_us, sample_.beta_meas_rad.data());
+        faults_.apply_wheel_faults(t_us, sensors_);
         for (std::size_t i = 0; i < n_; ++i) {
             beta_f_[i] = static_cast<float>(sample_.beta_meas_rad[i]);
         }
@@ -186,9 +328,15 @@ public:
     // Runs the fast ticks of period k (step 3).
     void fast_ticks(long k, RealisticAccumulator &acc) {
         for (int j = 0; j < ticks_per_period_; ++j) {
+            const std::int64_t t_us = time_us(k * ticks_per_period_ + j);
+            faults_.apply_wheel_faults(t_us, sensors_);
             const WheelSpeeds m = sensors_.fast_wheel_speeds(driven_, tick_s_);
             float v_right_V = 0.0f, v_left_V = 0.0f;
-            nsnt_hal_host_set_time_us(hal_clock(time_us(k * ticks_per_period_ + j)));
+            nsnt_hal_host_set_time_us(dsp_clock(t_us));
+            const std::uint16_t overrun = faults_.target_faults_due(t_us);
+            if (overrun != 0u) {
+                nsnt_hal_host_raise_target_fault(overrun);
+            }
             nsnt_hal_host_set_drive_limits(static_cast<int16_t>(driven_.right().motor().limit_sign()),
                                            static_cast<int16_t>(driven_.left().motor().limit_sign()));
             nsnt_hal_host_fast_step(static_cast<float>(m.right_radps), static_cast<float>(m.left_radps), &v_right_V,
@@ -208,6 +356,7 @@ public:
 
     // Returns the sample of the last control period.
     PeriodSample &sample() { return sample_; }
+    FaultPlayer &faults() { return faults_; }
     const DrivenPlant &driven() const { return driven_; }
     const Sensors &sensors() const { return sensors_; }
 
@@ -245,12 +394,18 @@ private:
             std::llround(static_cast<double>(f) * 1e6 / s_.realistic.drives.wheel_loop_hz));
     }
 
+    // Returns the DSP's HAL clock at simulation time t_us: its clock steps (faults:) added.
+    std::uint32_t dsp_clock(std::int64_t t_us) { return hal_clock(t_us + faults_.clock_offset_us(t_us)); }
+
     // The camera takes what is due at tick f and hands over what has arrived.
     void after_tick(long f) {
         const std::int64_t t_us = time_us(f);
         sensors_.camera().capture(t_us, driven_.plant().guidance_pose());
         CameraFrame frame;
         while (sensors_.camera().pop_delivered(t_us, frame)) {
+            if (faults_.camera_withheld(t_us)) {
+                continue;
+            }
             if (bus_) {
                 // The pose at the DBC's resolution, as the frame carries it;
                 // the sample takes it when the DSP end has paired its halves.
@@ -264,6 +419,7 @@ private:
             ++frames_since_control_;
             last_frame_ = frame;
         }
+        faults_.note_time(t_us);
         if (bus_) {
             pc_->tick(t_us, *bus_);
             bus_->run_until(t_us, [this](CanNode to, const nsnt_can_frame_t &f, std::int64_t arrival_us) {
@@ -281,7 +437,7 @@ private:
     void dsp_receive(const nsnt_can_frame_t &f, std::int64_t arrival_us) {
         const nsnt_can_link_t *link = nsnt_hal_host_can_link();
         const std::uint16_t before = link->camera_count;
-        (void)nsnt_hal_host_can_receive(&f, hal_clock(arrival_us));
+        (void)nsnt_hal_host_can_receive(&f, dsp_clock(arrival_us));
         if (link->camera_count <= before) {
             return;
         }
@@ -338,6 +494,7 @@ private:
     std::unique_ptr<CanBus> bus_; // the CAN link; null when can.enabled is false
     std::unique_ptr<PcNode> pc_;
     std::deque<CameraFrame> on_bus_; // camera frames sent, not yet paired by the DSP end
+    FaultPlayer faults_;
 };
 
 // Writes the verdict of a run that the camera's silence stopped.
@@ -395,10 +552,11 @@ RunResult run_realistic(const Scenario &scenario, const RunOptions &options) {
         // At rest: the true wheels at t_k (s.wheel_true_*), before this period's ticks.
         const Twist u0_true = twist_from_wheels(scenario.tractor.wheel_radius_m, scenario.tractor.track_width_m,
                                                 s.wheel_true_right_radps, s.wheel_true_left_radps);
-        if (st.camera_silent && st.stopped_t_s < 0.0 && std::fabs(u0_true(1)) < kAtRestMps &&
-            std::fabs(u0_true(0)) < kAtRestRadps) {
+        const bool at_rest = std::fabs(u0_true(1)) < kAtRestMps && std::fabs(u0_true(0)) < kAtRestRadps;
+        if (st.camera_silent && st.stopped_t_s < 0.0 && at_rest) {
             st.stopped_t_s = t_s;
         }
+        loop.faults().observe(t_s, s, at_rest);
         book.record(k, t_s, s);
 
         if (book.stopped_non_finite(loop.driven().plant(), t_s)) {
@@ -413,6 +571,7 @@ RunResult run_realistic(const Scenario &scenario, const RunOptions &options) {
     result.realistic.camera_accepted = task.telemetry.camera_accepted;
     result.realistic.camera_rejected = task.telemetry.camera_rejected;
     result.realistic.can = loop.can_stats();
+    result.realistic.faults = loop.faults().reports();
     const Twist u0_end = loop.driven().tractor_twist();
     result.realistic.final_tractor_speed_mps = std::fabs(u0_end(1));
     result.realistic.final_tractor_omega_radps = std::fabs(u0_end(0));

@@ -10,6 +10,7 @@ extern "C" {
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -167,6 +168,67 @@ void add_realistic(Json &j, const Scenario &s, const RealisticStats &st) {
     add_can(j, s, st.can);
 }
 
+// Returns a time of a fault report for JSON: null when it did not happen (-1).
+Json time_or_null(double t_s) {
+    return t_s < 0.0 ? Json(nullptr) : Json(t_s);
+}
+
+// Returns the hexadecimal text of fault bits ("0x0010").
+std::string bits_text(std::uint16_t bits) {
+    return format("0x%04X", static_cast<unsigned>(bits));
+}
+
+// Adds what became of each entry of faults: (only when the scenario has some).
+void add_fault_reports(Json &j, const std::vector<FaultReport> &reports) {
+    Json list = Json::array();
+    for (const FaultReport &r : reports) {
+        const FaultInjection &f = r.fault;
+        Json e = {{"kind", fault_kind_name(f.kind)}, {"at_s", f.at_s}};
+        e["duration_s"] = std::isfinite(f.duration_s) ? Json(f.duration_s) : Json(nullptr);
+        if (f.kind == FaultKind::wheel_encoder) {
+            e["wheel"] = f.wheel == WheelSide::right ? "right" : "left";
+        }
+        if (f.kind == FaultKind::joint_encoder) {
+            e["joint"] = f.joint + 1;
+        }
+        if (f.kind == FaultKind::wheel_encoder || f.kind == FaultKind::joint_encoder) {
+            static const char *const kModes[] = {"stuck", "garbled", "stale", "invalid"};
+            e["mode"] = kModes[static_cast<int>(f.mode)];
+        }
+        if (f.kind == FaultKind::clock_step) {
+            e["step_us"] = f.clock_step_us;
+        }
+        if (f.kind == FaultKind::can_corruption) {
+            e["rate"] = f.rate;
+        }
+        if (f.kind == FaultKind::camera_silent) {
+            e["frames_withheld"] = r.camera_frames_withheld;
+        }
+        e["injected_t_s"] = time_or_null(r.injected_t_s);
+        e["detected_t_s"] = time_or_null(r.detected_t_s);
+        e["detected_status"] =
+            r.detected_t_s < 0.0 ? Json(nullptr) : Json(nsnt_status_str(static_cast<nsnt_status_t>(r.detected_status)));
+        e["at_rest_t_s"] = time_or_null(r.at_rest_t_s);
+        e["core_faults"] = bits_text(r.core_bits);
+        e["target_faults"] = bits_text(r.target_bits);
+        list.push_back(e);
+    }
+    j["injected_faults"] = list;
+}
+
+// Returns the text summary's line of one fault report.
+std::string fault_line(const FaultReport &r) {
+    const std::string detected = r.detected_t_s < 0.0
+                                     ? std::string("not detected")
+                                     : format("detected at t = %.6g s (%s)", r.detected_t_s,
+                                              nsnt_status_str(static_cast<nsnt_status_t>(r.detected_status)));
+    const std::string rest =
+        r.at_rest_t_s < 0.0 ? std::string("never at rest") : format("at rest from t = %.6g s", r.at_rest_t_s);
+    return format("fault      %s at t = %.6g s: %s, %s; bits core %s, target %s\n", fault_kind_name(r.fault.kind),
+                  r.injected_t_s < 0.0 ? r.fault.at_s : r.injected_t_s, detected.c_str(), rest.c_str(),
+                  bits_text(r.core_bits).c_str(), bits_text(r.target_bits).c_str());
+}
+
 } // namespace
 
 const char *sim_version() {
@@ -228,6 +290,9 @@ std::string summary_json(const Scenario &s, const RunResult &r) {
     j["faults"] = {{"periods", m.fault_periods}, {"bits", m.fault_bits}};
     if (r.mode == Mode::realistic) {
         add_realistic(j, s, r.realistic);
+        if (!r.realistic.faults.empty()) {
+            add_fault_reports(j, r.realistic.faults);
+        }
     }
     j["wall_time_s"] = r.wall_time_s;
     j["real_time_factor"] = r.real_time_factor;
@@ -290,6 +355,9 @@ std::string summary_text(const Scenario &s, const RunResult &r, const std::strin
                         "DSP refused %ld, PC refused %ld\n",
                         s.realistic.can.bus.bitrate_bps * 1e-3, c.bus.load() * 100.0, frames, lost, corrupted, replayed,
                         dsp_refusals(c), c.pc.received - c.pc.decoded);
+        }
+        for (const FaultReport &fr : st.faults) {
+            t += fault_line(fr);
         }
         if (st.camera_silent) {
             t += format(

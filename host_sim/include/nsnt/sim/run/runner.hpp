@@ -75,6 +75,19 @@ struct CanRunStats {
     std::vector<std::pair<std::string, long>> dsp_refused; // by nsnt_can_link_refusal_t: key, count
 };
 
+// What became of one entry of faults: (realistic mode). Times are control
+// periods t_k = k / rate, -1 when it did not happen.
+struct FaultReport {
+    FaultInjection fault;          // as the scenario gave it
+    double injected_t_s = -1.0;    // when it first acted (the first tick at or after fault.at_s) [s]
+    double detected_t_s = -1.0;    // first period from then on with a fault bit (core or target) or a non-OK status [s]
+    double at_rest_t_s = -1.0;     // first period from then on with the true tractor at rest [s]
+    std::uint16_t core_bits = 0;   // NSNT_FAULT_* of the periods from the injection on, ORed
+    std::uint16_t target_bits = 0; // NSNT_TARGET_FAULT_* latched in the fast loop over those periods, ORed
+    int detected_status = 0;       // nsnt_status_t of the detecting period
+    long camera_frames_withheld = 0; // camera_silent: frames that did not reach the DSP
+};
+
 // What the realistic mode adds to a run's results.
 struct RealisticStats {
     std::uint64_t seed = 0;               // the seed the sensors ran with
@@ -97,6 +110,7 @@ struct RealisticStats {
     long pacer_late_periods = 0;            // --realtime: periods that started late
     long pacer_overruns = 0;
     CanRunStats can;
+    std::vector<FaultReport> faults; // one per entry of faults:, in its order
 };
 
 struct RunResult {

@@ -19,6 +19,7 @@ enum class RandomStream : std::uint64_t {
     can_loss = 5,
     can_corruption = 6,
     can_replay = 7,
+    encoder_garble = 8,
 };
 
 // Returns the seed of stream for a run seeded with seed (SplitMix64 of both).
