@@ -405,12 +405,14 @@ FaultInjection read_fault(const MapReader &f, double duration_s, std::size_t n_t
         }
         return table;
     }();
-    static const std::pair<const char *, WheelSide> kWheels[] = {{"right", WheelSide::right},
-                                                                 {"left", WheelSide::left}};
-    static const std::pair<const char *, EncoderFault> kWheelModes[] = {{"stuck", EncoderFault::stuck},
-                                                                        {"garbled", EncoderFault::garbled}};
-    static const std::pair<const char *, EncoderFault> kJointModes[] = {{"stale", EncoderFault::stale},
-                                                                        {"invalid", EncoderFault::invalid}};
+    static const std::pair<const char *, WheelSide> kWheels[] = {{wheel_side_name(WheelSide::right), WheelSide::right},
+                                                                 {wheel_side_name(WheelSide::left), WheelSide::left}};
+    static const std::pair<const char *, EncoderFault> kWheelModes[] = {
+        {encoder_fault_name(EncoderFault::stuck), EncoderFault::stuck},
+        {encoder_fault_name(EncoderFault::garbled), EncoderFault::garbled}};
+    static const std::pair<const char *, EncoderFault> kJointModes[] = {
+        {encoder_fault_name(EncoderFault::stale), EncoderFault::stale},
+        {encoder_fault_name(EncoderFault::invalid), EncoderFault::invalid}};
     FaultInjection out;
     out.kind = one_of(f, "kind", kKinds);
     switch (out.kind) {
@@ -494,6 +496,24 @@ const char *fault_kind_name(FaultKind kind) {
         return "task_overrun";
     case FaultKind::can_corruption:
         return "can_corruption";
+    }
+    return "unknown";
+}
+
+const char *wheel_side_name(WheelSide side) {
+    return side == WheelSide::right ? "right" : "left";
+}
+
+const char *encoder_fault_name(EncoderFault mode) {
+    switch (mode) {
+    case EncoderFault::stuck:
+        return "stuck";
+    case EncoderFault::garbled:
+        return "garbled";
+    case EncoderFault::stale:
+        return "stale";
+    case EncoderFault::invalid:
+        return "invalid";
     }
     return "unknown";
 }

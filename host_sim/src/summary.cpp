@@ -186,14 +186,13 @@ void add_fault_reports(Json &j, const std::vector<FaultReport> &reports) {
         Json e = {{"kind", fault_kind_name(f.kind)}, {"at_s", f.at_s}};
         e["duration_s"] = std::isfinite(f.duration_s) ? Json(f.duration_s) : Json(nullptr);
         if (f.kind == FaultKind::wheel_encoder) {
-            e["wheel"] = f.wheel == WheelSide::right ? "right" : "left";
+            e["wheel"] = wheel_side_name(f.wheel);
         }
         if (f.kind == FaultKind::joint_encoder) {
             e["joint"] = f.joint + 1;
         }
         if (f.kind == FaultKind::wheel_encoder || f.kind == FaultKind::joint_encoder) {
-            static const char *const kModes[] = {"stuck", "garbled", "stale", "invalid"};
-            e["mode"] = kModes[static_cast<int>(f.mode)];
+            e["mode"] = encoder_fault_name(f.mode);
         }
         if (f.kind == FaultKind::clock_step) {
             e["step_us"] = f.clock_step_us;

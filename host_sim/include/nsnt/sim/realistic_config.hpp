@@ -181,6 +181,12 @@ enum class EncoderFault {
     invalid  // joint: the reading is not a number
 };
 
+// Returns the name of side in faults: ("right", "left").
+const char *wheel_side_name(WheelSide side);
+
+// Returns the name of mode in faults: ("stuck", "garbled", "stale", "invalid").
+const char *encoder_fault_name(EncoderFault mode);
+
 // One entry of faults:. Active over [at_s, at_s + duration_s); for good when
 // duration_s is absent (infinity). A clock step and an overrun happen once.
 struct FaultInjection {
