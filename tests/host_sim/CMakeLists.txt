@@ -37,6 +37,12 @@ nsnt_sim_test(can_loop_test can_loop_test.cpp)
 nsnt_sim_test(config_gen_test config_gen_test.cpp)
 target_link_libraries(config_gen_test PRIVATE nsnt_ea_config)
 
+# The faults: of a scenario: each example of scenarios/faults/ detected and stopped.
+nsnt_sim_test(fault_scenarios_test fault_scenarios_test.cpp)
+target_link_libraries(fault_scenarios_test PRIVATE nlohmann_json::nlohmann_json) # reads summary.json back
+# The adversarial fault campaign on the control task and fast loop behind the host HAL.
+nsnt_sim_test(fault_campaign_test fault_campaign_test.cpp)
+
 # The paper's experiments EA, EB, EC in ideal mode against the thresholds of Table I.
 nsnt_sim_test(closed_loop_test closed_loop_test.cpp)
 
