@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <ostream>
 #include <string>
 
 #include "nsnt/sim/io/summary.hpp"
@@ -69,6 +70,11 @@ const Expectation kExpectations[] = {
     // loop holds the voltage that it needs to see the stuck reading at the zero setpoint.
     {"wheel_encoder_stuck.yaml", true, 5.5, NSNT_FAULT_CAMERA_SILENT, 0, 10.5},
 };
+
+// Names a row by its file in test output (gtest would print its bytes).
+void PrintTo(const Expectation &x, std::ostream *out) {
+    *out << x.file;
+}
 
 Scenario load_fault_scenario(const std::string &file) {
     const ParseResult p = load_scenario(std::string(NSNT_SCENARIO_DIR) + "/faults/" + file);
