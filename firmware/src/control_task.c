@@ -24,6 +24,7 @@ nsnt_check_t nsnt_control_task_init(nsnt_control_task_t *task, const nsnt_contro
     }
     task->cfg = c;
     task->dt_s = 1.0f / c.rate_hz;
+    task->period_us = (uint32_t)(1.0e6f / c.rate_hz + 0.5f);
     (void)nsnt_ref_init(&task->ref_gen, &task->cfg.reference); /* already checked above */
     task->initialised = 1;
     return check;
@@ -59,14 +60,14 @@ nsnt_check_t nsnt_control_task_use_estimator(nsnt_control_task_t *task, const ns
  * gives at most one, jitter two; more means a backlog not worth the time. */
 #define NSNT_CAMERA_SAMPLES_PER_PERIOD 4u
 
-/* Runs the estimator for this period: predict with odometry, fuse what the
- * camera sent. Returns NSNT_OK, NSNT_ERR_SENSOR, NSNT_ERR_NO_FIX or
- * NSNT_ERR_CAMERA_SILENT, and writes the estimate to q_N. */
-static nsnt_status_t estimate_pose(nsnt_control_task_t *task, float t_s, const float *beta_rad, int16_t joint_angles_ok,
-                                   nsnt_pose_t *q_N)
+/* Runs the estimator for this period at HAL time now_us: predict with
+ * odometry, fuse what the camera sent. Returns NSNT_OK, NSNT_ERR_SENSOR,
+ * NSNT_ERR_ESTIMATE_NONFINITE, NSNT_ERR_NO_FIX or NSNT_ERR_CAMERA_SILENT, and
+ * writes the estimate to q_N. */
+static nsnt_status_t estimate_pose(nsnt_control_task_t *task, uint32_t now_us, float t_s, const float *beta_rad,
+                                   int16_t joint_angles_ok, nsnt_pose_t *q_N)
 {
     nsnt_estimator_t *est = &task->estimator;
-    const uint32_t now_us = nsnt_hal_time_us();
     nsnt_wheel_speeds_t wheels;
     nsnt_pose_t z;
     uint32_t capture_us;
@@ -78,9 +79,7 @@ static nsnt_status_t estimate_pose(nsnt_control_task_t *task, float t_s, const f
         wheels.right_radps = NAN; /* the predictor keeps its pose and says so */
         wheels.left_radps = NAN;
     }
-    if (nsnt_estimator_predict(est, now_us, wheels, beta_rad) != NSNT_OK) {
-        status = NSNT_ERR_SENSOR;
-    }
+    status = nsnt_estimator_predict(est, now_us, wheels, beta_rad);
     while (n < NSNT_CAMERA_SAMPLES_PER_PERIOD && nsnt_hal_read_camera_pose(&z, &capture_us) == NSNT_OK) {
         const nsnt_fuse_result_t r = nsnt_estimator_fuse(est, &z, capture_us);
         if (r == NSNT_FUSE_ACCEPTED || r == NSNT_FUSE_FIRST_FIX) {
@@ -103,10 +102,13 @@ static nsnt_status_t estimate_pose(nsnt_control_task_t *task, float t_s, const f
     task->telemetry.camera_accepted = est->accepted;
     task->telemetry.camera_rejected = est->rejected;
     *q_N = nsnt_estimator_pose(est);
-    if (status == NSNT_ERR_SENSOR) {
-        /* Without odometry the estimate freezes while the vehicle moves:
-         * the caller treats it like a missing reading (zero command). */
-        return NSNT_ERR_SENSOR;
+    if (status != NSNT_OK) {
+        /* NSNT_ERR_SENSOR: without odometry the estimate freezes while the
+         * vehicle moves; the caller treats it like a missing reading (zero
+         * command). NSNT_ERR_ESTIMATE_NONFINITE: the estimate dropped its
+         * fix (even if a camera sample of this period restarted it, this
+         * period's command is zero). */
+        return status;
     }
     if (!nsnt_estimator_has_fix(est)) {
         return NSNT_ERR_NO_FIX;
@@ -221,6 +223,34 @@ nsnt_tune_result_t nsnt_control_task_tune(nsnt_control_task_t *task, nsnt_tunabl
     return NSNT_TUNE_UNKNOWN;
 }
 
+/* Checks the HAL clock now_us against the previous step's (the clock check
+ * of nsnt/control_task.h). Returns 1 when it stepped, after re-stamping the
+ * estimate to the new clock. */
+static int16_t clock_stepped(nsnt_control_task_t *task, uint32_t now_us)
+{
+    const uint32_t slack_us = (uint32_t)((float)task->period_us * NSNT_TASK_CLOCK_TOLERANCE_PERIODS);
+    /* The task relies on the clock with its estimator (odometry, camera
+     * stamps, silence) and while it aligns a start; the SIL's ideal mode,
+     * on the HAL's pose and the period counter, does not. */
+    const int16_t in_use = (int16_t)(task->use_estimator || task->clock == NSNT_TASK_CLOCK_WAITING ||
+                                     task->clock == NSNT_TASK_CLOCK_HOLDING);
+    int16_t stepped = 0;
+    if (task->has_clock && in_use) {
+        /* Unsigned and modulo 2^32: exact across the wrap; a step back
+         * reads as a huge advance. */
+        const uint32_t advanced_us = now_us - task->last_clock_us;
+        if (advanced_us < task->period_us - slack_us || advanced_us > task->period_us + slack_us) {
+            stepped = 1;
+            if (task->use_estimator) {
+                nsnt_estimator_rebase(&task->estimator, now_us - task->period_us);
+            }
+        }
+    }
+    task->last_clock_us = now_us;
+    task->has_clock = 1;
+    return stepped;
+}
+
 /* Returns the periods of dt_s nearest to elapsed_us >= 0. */
 static uint32_t periods_in(int32_t elapsed_us, float dt_s)
 {
@@ -263,6 +293,8 @@ nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
     const uint16_t n = task->cfg.model.n_trailers;
     int16_t inputs_ok;
     int16_t holding = 0;
+    int16_t clock_step;
+    uint32_t now_us;
 
     tm->step = task->step;
     tm->stop_factor = 1.0f;
@@ -275,6 +307,8 @@ nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
         nsnt_hal_report_fault(tm->faults);
         return NSNT_ERR_NOT_INITIALISED;
     }
+    now_us = nsnt_hal_time_us();
+    clock_step = clock_stepped(task, now_us);
     if (task->clock == NSNT_TASK_CLOCK_WAITING || task->clock == NSNT_TASK_CLOCK_HOLDING) {
         holding = take_start(task);
         tm->step = task->step;
@@ -284,7 +318,7 @@ nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
      * the pose were all read. */
     inputs_ok = (int16_t)(nsnt_hal_read_joint_angles(in.beta_rad, n) == NSNT_OK);
     if (task->use_estimator) {
-        pose_status = estimate_pose(task, (float)task->step * task->dt_s, in.beta_rad, inputs_ok, &in.q_N);
+        pose_status = estimate_pose(task, now_us, (float)task->step * task->dt_s, in.beta_rad, inputs_ok, &in.q_N);
         if (pose_status == NSNT_ERR_SENSOR) {
             inputs_ok = 0;
         }
@@ -307,13 +341,28 @@ nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
         task->stopping = 1;
         task->stop_step = task->step;
     }
+    if (pose_status == NSNT_ERR_ESTIMATE_NONFINITE) {
+        /* The estimate restarts from the next camera fix; stand still until then. */
+        nsnt_controller_command_zero(tm);
+        tm->faults |= NSNT_FAULT_ESTIMATE;
+        status = NSNT_ERR_ESTIMATE_NONFINITE;
+    }
     if (task->stopping) {
         apply_stop_ramp(task, tm);
         status = NSNT_ERR_CAMERA_SILENT;
-    } else if (pose_status == NSNT_ERR_NO_FIX && status == NSNT_OK) {
-        /* Stand still until the estimate has its first fix. */
+    } else if (pose_status == NSNT_ERR_NO_FIX) {
+        /* Stand still until the estimate has its (first or new) fix. */
         nsnt_controller_command_zero(tm);
-        status = NSNT_ERR_NO_FIX;
+        if (status == NSNT_OK || status == NSNT_ERR_JOINT_LIMIT) {
+            status = NSNT_ERR_NO_FIX;
+        }
+    }
+    if (clock_step) {
+        /* The command stands; the fast loop ramps it to zero (fault policy). */
+        tm->faults |= NSNT_FAULT_CLOCK_STEP;
+        if (status == NSNT_OK) {
+            status = NSNT_ERR_CLOCK_STEP;
+        }
     }
     if (holding) {
         /* The operator's t = 0 lies ahead: stand, the reference at t = 0. */

@@ -1,6 +1,7 @@
 /* controller.c - one period of the cascade-like control law (paper Fig. 2). */
 #include "nsnt/controller.h"
 
+#include <math.h>
 #include <stddef.h>
 
 #include "nsnt/cascade.h"
@@ -37,7 +38,26 @@ nsnt_check_t nsnt_controller_cfg_check(const nsnt_controller_cfg_t *cfg)
     if (!nsnt_isfinite(cfg->rate_hz) || !(cfg->rate_hz > 0.0f)) {
         return nsnt_check_make(NSNT_ERR_RATE, 0u, warnings);
     }
+    for (i = 0u; i < cfg->model.n_trailers; ++i) {
+        const float limit_rad = cfg->joint_limit_rad[i];
+        const int16_t none = (int16_t)(!(limit_rad > 0.0f) && !(limit_rad < 0.0f));
+        if (!none && !(nsnt_isfinite(limit_rad) && limit_rad > 0.0f && limit_rad <= NSNT_PI_F)) {
+            return nsnt_check_make(NSNT_ERR_JOINT_LIMIT_CFG, (uint16_t)(i + 1u), warnings);
+        }
+    }
     return nsnt_check_make(NSNT_OK, 0u, warnings);
+}
+
+/* Returns 1 when a joint angle is at or beyond its configured limit. */
+static int16_t joint_limit_reached(const nsnt_controller_cfg_t *cfg, const float *beta_rad)
+{
+    uint16_t i;
+    for (i = 0u; i < cfg->model.n_trailers; ++i) {
+        if (cfg->joint_limit_rad[i] > 0.0f && fabsf(beta_rad[i]) >= cfg->joint_limit_rad[i]) {
+            return 1;
+        }
+    }
+    return 0;
 }
 
 static int16_t inputs_finite(uint16_t n, const nsnt_controller_input_t *in)
@@ -118,6 +138,13 @@ nsnt_status_t nsnt_controller_compute(const nsnt_controller_cfg_t *cfg, nsnt_ref
         tm->status = NSNT_ERR_NONFINITE;
         return NSNT_ERR_NONFINITE;
     }
+    if (!nsnt_isfinite(scaled.scale)) {
+        /* A finite wheel speed over omega_m overflowed: u0 / inf is a zero
+         * that is not a command. Reported, never passed off as one. */
+        tm->faults |= NSNT_FAULT_NONFINITE_CMD;
+        tm->status = NSNT_ERR_SCALE_OVERFLOW;
+        return NSNT_ERR_SCALE_OVERFLOW;
+    }
     tm->u0_cmd = scaled.u0s;
     tm->scale = scaled.scale;
     tm->wheel_right_radps = scaled.wheels.right_radps;
@@ -127,6 +154,11 @@ nsnt_status_t nsnt_controller_compute(const nsnt_controller_cfg_t *cfg, nsnt_ref
      * commanded motion: the cascade's own steps, since scaling by 1/s > 0
      * changes no sign. */
     tm->jackknife_joints = nsnt_jackknife_count(n, u_chain, NULL);
+    if (joint_limit_reached(cfg, in->beta_rad)) {
+        tm->faults |= NSNT_FAULT_JOINT_LIMIT;
+        tm->status = NSNT_ERR_JOINT_LIMIT;
+        return NSNT_ERR_JOINT_LIMIT;
+    }
     tm->status = NSNT_OK;
     return NSNT_OK;
 }

@@ -67,14 +67,25 @@ void nsnt_estimator_init(nsnt_estimator_t *est, const nsnt_estimator_cfg_t *cfg,
     est->cfg = c;
     est->count = 1u;
     est->history[0].t_us = t_us;
-    est->last_fix_us = t_us;
+}
+
+/* Returns a + b, or UINT32_MAX when the sum does not fit. */
+static uint32_t add_saturated(uint32_t a, uint32_t b)
+{
+    return (a > 0xFFFFFFFFuL - b) ? 0xFFFFFFFFuL : a + b;
+}
+
+static int16_t pose_finite(const nsnt_pose_t *p)
+{
+    return (int16_t)(nsnt_isfinite(p->theta_rad) && nsnt_isfinite(p->x_m) && nsnt_isfinite(p->y_m));
 }
 
 nsnt_status_t nsnt_estimator_predict(nsnt_estimator_t *est, uint32_t t_us, nsnt_wheel_speeds_t wheels,
                                      const float *beta_rad)
 {
     const nsnt_stamped_pose_t *now = &est->history[est->newest];
-    const float dt_s = 1.0e-6f * (float)nsnt_clock_elapsed(t_us, now->t_us);
+    const int32_t dt_us = nsnt_clock_elapsed(t_us, now->t_us);
+    const float dt_s = 1.0e-6f * (float)dt_us;
     nsnt_pose_t next = now->pose;
     nsnt_twist_t u[NSNT_MAX_TRAILERS + 1];
     uint16_t i;
@@ -82,6 +93,9 @@ nsnt_status_t nsnt_estimator_predict(nsnt_estimator_t *est, uint32_t t_us, nsnt_
 
     for (i = 0u; i < est->cfg.chain.n_trailers; ++i) {
         finite = (int16_t)(finite && nsnt_isfinite(beta_rad[i]));
+    }
+    if (dt_us > 0) {
+        est->quiet_us = add_saturated(est->quiet_us, (uint32_t)dt_us);
     }
     if (!finite || dt_s < 0.0f) {
         push(est, t_us, next);
@@ -97,6 +111,14 @@ nsnt_status_t nsnt_estimator_predict(nsnt_estimator_t *est, uint32_t t_us, nsnt_
             next.theta_rad += uN.omega_radps * dt_s;
             next.x_m += uN.v_mps * dt_s * cosf(theta_mid);
             next.y_m += uN.v_mps * dt_s * sinf(theta_mid);
+        }
+        if (!pose_finite(&next)) {
+            /* A NaN estimate would pass every innovation gate (comparisons
+             * with NaN are false) and read as a sensor fault for ever: keep
+             * the last finite pose and start again from the next camera fix. */
+            est->has_fix = 0;
+            push(est, t_us, now->pose);
+            return NSNT_ERR_ESTIMATE_NONFINITE;
         }
     }
     push(est, t_us, next);
@@ -126,7 +148,9 @@ static void start_from(nsnt_estimator_t *est, const nsnt_pose_t *z, uint32_t cap
         est->history[i].pose = p;
     }
     est->has_fix = 1;
-    est->last_fix_us = capture_us;
+    est->quiet_us = nsnt_clock_elapsed(est->history[est->newest].t_us, capture_us) > 0
+                        ? (uint32_t)nsnt_clock_elapsed(est->history[est->newest].t_us, capture_us)
+                        : 0u;
     ++est->accepted;
 }
 
@@ -137,6 +161,7 @@ nsnt_fuse_result_t nsnt_estimator_fuse(nsnt_estimator_t *est, const nsnt_pose_t 
     uint16_t walked = 1u;
     uint32_t at_us = capture_us;
     nsnt_pose_t at;
+    uint32_t age_us;
     float d_theta, dx, dy, since_s, gate_m, gate_rad;
 
     if (!nsnt_isfinite(z->theta_rad) || !nsnt_isfinite(z->x_m) || !nsnt_isfinite(z->y_m)) {
@@ -168,10 +193,10 @@ nsnt_fuse_result_t nsnt_estimator_fuse(nsnt_estimator_t *est, const nsnt_pose_t 
     d_theta = nsnt_unwrap_near(z->theta_rad, at.theta_rad) - at.theta_rad;
     dx = z->x_m - at.x_m;
     dy = z->y_m - at.y_m;
-    since_s = 1.0e-6f * (float)nsnt_clock_elapsed(capture_us, est->last_fix_us);
-    if (since_s < 0.0f) {
-        since_s = 0.0f;
-    }
+    /* The sample's age (newest - capture) lies within the history's span,
+     * so the time from the last fix to this capture is quiet_us less it. */
+    age_us = (uint32_t)nsnt_clock_elapsed(newest->t_us, capture_us);
+    since_s = (est->quiet_us > age_us) ? 1.0e-6f * (float)(est->quiet_us - age_us) : 0.0f;
     gate_m = est->cfg.gate_position_m + est->cfg.gate_growth_mps * since_s;
     gate_rad = est->cfg.gate_heading_rad * (gate_m / est->cfg.gate_position_m);
     if (dx * dx + dy * dy > gate_m * gate_m || fabsf(d_theta) > gate_rad) {
@@ -201,8 +226,8 @@ nsnt_fuse_result_t nsnt_estimator_fuse(nsnt_estimator_t *est, const nsnt_pose_t 
             k = ring_next(k);
         }
     }
-    if (nsnt_clock_elapsed(capture_us, est->last_fix_us) > 0) {
-        est->last_fix_us = capture_us;
+    if (age_us < est->quiet_us) {
+        est->quiet_us = age_us;
     }
     ++est->accepted;
     return NSNT_FUSE_ACCEPTED;
@@ -230,6 +255,17 @@ int16_t nsnt_estimator_has_fix(const nsnt_estimator_t *est)
 
 int16_t nsnt_estimator_silent(const nsnt_estimator_t *est, uint32_t now_us)
 {
-    const float quiet_s = 1.0e-6f * (float)nsnt_clock_elapsed(now_us, est->last_fix_us);
+    const int32_t ahead_us = nsnt_clock_elapsed(now_us, est->history[est->newest].t_us);
+    const uint32_t quiet_us = ahead_us > 0 ? add_saturated(est->quiet_us, (uint32_t)ahead_us) : est->quiet_us;
+    const float quiet_s = 1.0e-6f * (float)quiet_us;
     return (int16_t)(quiet_s > est->cfg.silence_timeout_s);
+}
+
+void nsnt_estimator_rebase(nsnt_estimator_t *est, uint32_t newest_us)
+{
+    const uint32_t shift_us = newest_us - est->history[est->newest].t_us; /* modulo 2^32 */
+    uint16_t i;
+    for (i = 0u; i < NSNT_EST_HISTORY; ++i) {
+        est->history[i].t_us += shift_us;
+    }
 }

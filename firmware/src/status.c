@@ -46,6 +46,18 @@ const char *nsnt_status_str(nsnt_status_t status)
         return "estimator needs gains in (0, 1], gates > 0, gate growth >= 0, silence timeout > 0";
     case NSNT_ERR_STOP_RAMP:
         return "stop ramp duration must be finite and > 0";
+    case NSNT_ERR_CLOCK_STEP:
+        return "HAL clock stepped: it did not advance one control period (+- half a period)";
+    case NSNT_ERR_ESTIMATE_NONFINITE:
+        return "pose estimate not finite: waiting for the next camera fix";
+    case NSNT_ERR_SCALE_OVERFLOW:
+        return "velocity scaling overflowed: a wheel speed over max_wheel_speed is not a finite float";
+    case NSNT_ERR_JOINT_LIMIT_CFG:
+        return "joint limit must be 0 (none) or in (0, pi]";
+    case NSNT_ERR_JOINT_LIMIT:
+        return "a joint angle reached its joint limit: controlled stop";
+    case NSNT_ERR_NO_WHEEL_LIMIT:
+        return "a vehicle needs max_wheel_speed > 0 (0, no limit, is for the ideal SIL only)";
     case NSNT_STATUS_COUNT:
         break;
     }

@@ -61,3 +61,12 @@ nsnt_check_t nsnt_tractor_check(const nsnt_tractor_t *tractor)
     }
     return nsnt_check_make(NSNT_OK, 0u, NSNT_WARN_NONE);
 }
+
+nsnt_check_t nsnt_tractor_check_limited(const nsnt_tractor_t *tractor)
+{
+    const nsnt_check_t c = nsnt_tractor_check(tractor);
+    if (c.status == NSNT_OK && !(tractor->max_wheel_speed_radps > 0.0f)) {
+        return nsnt_check_make(NSNT_ERR_NO_WHEEL_LIMIT, 0u, NSNT_WARN_NONE);
+    }
+    return c;
+}

@@ -85,6 +85,9 @@ bool bit_of(const std::string &cell, nsnt_fault_source_t &source, uint16_t &bit)
         {"NSNT_FAULT_NONFINITE_CMD", NSNT_FAULT_NONFINITE_CMD},
         {"NSNT_FAULT_NOT_INIT", NSNT_FAULT_NOT_INIT},
         {"NSNT_FAULT_CAMERA_SILENT", NSNT_FAULT_CAMERA_SILENT},
+        {"NSNT_FAULT_CLOCK_STEP", NSNT_FAULT_CLOCK_STEP},
+        {"NSNT_FAULT_ESTIMATE", NSNT_FAULT_ESTIMATE},
+        {"NSNT_FAULT_JOINT_LIMIT", NSNT_FAULT_JOINT_LIMIT},
     };
     static const std::map<std::string, uint16_t> target = {
         {"TASK_OVERRUN", NSNT_TARGET_FAULT_TASK_OVERRUN},     {"TASK_MISSED", NSNT_TARGET_FAULT_TASK_MISSED},

@@ -14,7 +14,7 @@ TEST(Status, CodesKeepTheirNumbers)
     EXPECT_EQ(static_cast<int>(NSNT_ERR_WHEEL_PI), 18);
     EXPECT_EQ(static_cast<int>(NSNT_ERR_ESTIMATOR), 19);
     EXPECT_EQ(static_cast<int>(NSNT_ERR_STOP_RAMP), 20);
-    EXPECT_EQ(static_cast<int>(NSNT_STATUS_COUNT), 21);
+    EXPECT_EQ(static_cast<int>(NSNT_STATUS_COUNT), 27);
 }
 
 TEST(Status, EveryCodeHasItsOwnText)

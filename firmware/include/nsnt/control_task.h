@@ -97,7 +97,22 @@ typedef struct {
     uint32_t stop_step;      /* period at which the stop began */
     nsnt_task_clock_t clock; /* where the reference's time comes from */
     uint32_t start_at_us;    /* HAL clock of the reference's t = 0, after a start */
+    uint32_t period_us;      /* 1 / rate in HAL clock ticks [us], for the clock check */
+    uint32_t last_clock_us;  /* HAL clock at the previous step */
+    int16_t has_clock;       /* 1 once a step has read the clock */
 } nsnt_control_task_t;
+
+/* The clock check, while the task relies on the HAL clock (with its
+ * estimator, and while a start is pending or held): from one step to the
+ * next the clock must advance one period, give or take half a period (5 ms
+ * at 100 Hz). A step that runs
+ * later than that is also the target's missed-slot fault (TASK_MISSED, the
+ * software watchdog, after 1.5 periods); a clock that steps back, jumps
+ * ahead (2^31 us and more included) or stands still is NSNT_FAULT_CLOCK_STEP
+ * in that period: the law's command goes on for the fast loop's controlled
+ * stop, and the estimate is re-stamped (nsnt_estimator_rebase) so that it
+ * predicts one period and fuses camera samples of the new clock. */
+#define NSNT_TASK_CLOCK_TOLERANCE_PERIODS 0.5f
 
 /* Checks cfg and, when it has no error, resets the task to period 0. Returns
  * the check (warnings included); on an error the task stays uninitialised

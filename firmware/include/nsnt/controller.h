@@ -27,10 +27,16 @@ typedef struct {
     nsnt_outer_loop_cfg_t outer; /* which Phi, and its gains */
     nsnt_ref_cfg_t reference;    /* guidance reference */
     float rate_hz;               /* control rate (paper: 100 Hz) */
+    /* Joint limit of trailer i+1 [rad]: a measured |beta| at or beyond it is
+     * NSNT_FAULT_JOINT_LIMIT (a controlled stop, the fault policy). The stop
+     * begins at the limit itself, so set it below the mechanical stop by
+     * what the joint turns during the stop ramp. 0: no limit; else in (0, pi]. */
+    float joint_limit_rad[NSNT_MAX_TRAILERS];
 } nsnt_controller_cfg_t;
 
-/* Returns the first error over model, tractor, outer loop, reference and
- * rate; warnings of all parts are or-ed together. */
+/* Returns the first error over model, tractor, outer loop, reference, rate
+ * and joint limits (NSNT_ERR_JOINT_LIMIT_CFG naming the trailer); warnings
+ * of all parts are or-ed together. */
 nsnt_check_t nsnt_controller_cfg_check(const nsnt_controller_cfg_t *cfg);
 
 /* What one control period measures. */
@@ -44,9 +50,13 @@ typedef struct {
 void nsnt_controller_command_zero(nsnt_telemetry_t *tm);
 
 /* Computes one control period at time t_s into tm (every field set, the
- * command always finite). On a non-finite input or a reference that breaks
- * C2 the command is zero and tm->status and tm->faults say why. gen carries
- * the reference heading from one period to the next. */
+ * command always finite). On a non-finite input, a reference that breaks
+ * C2, or a command the scaling block cannot make finite (non-finite, or a
+ * scale that overflows: NSNT_ERR_SCALE_OVERFLOW) the command is zero and
+ * tm->status and tm->faults say why. A joint at its limit keeps the
+ * command (the fast loop ramps it down) and returns NSNT_ERR_JOINT_LIMIT
+ * with NSNT_FAULT_JOINT_LIMIT. gen carries the reference heading from one
+ * period to the next. */
 nsnt_status_t nsnt_controller_compute(const nsnt_controller_cfg_t *cfg, nsnt_ref_gen_t *gen, float t_s,
                                       const nsnt_controller_input_t *in, nsnt_telemetry_t *tm);
 

@@ -68,10 +68,13 @@ typedef struct {
     nsnt_stamped_pose_t history[NSNT_EST_HISTORY]; /* ring of predicted (and corrected) poses */
     uint16_t newest;                               /* index of the newest entry (the current estimate) */
     uint16_t count;                                /* entries in use */
-    uint32_t last_fix_us;                          /* capture time of the last accepted camera sample */
-    int16_t has_fix;                               /* 0 until the first camera sample */
-    uint32_t accepted;                             /* camera samples applied */
-    uint32_t rejected;                             /* camera samples ignored (gate, age, non-finite) */
+    uint32_t quiet_us; /* since the capture of the last accepted camera sample (before the first
+                           fix: since init), up to the newest prediction [us]; counted from the
+                           advances of the predictions, never from a difference of distant stamps,
+                           so a wrapping or stepping clock cannot hide a silence; saturates */
+    int16_t has_fix;   /* 0 until the first camera sample */
+    uint32_t accepted; /* camera samples applied */
+    uint32_t rejected; /* camera samples ignored (gate, age, non-finite) */
 } nsnt_estimator_t;
 
 /* Returns NSNT_ERR_ESTIMATOR for gains outside (0, 1], non-positive gates or
@@ -84,7 +87,11 @@ void nsnt_estimator_init(nsnt_estimator_t *est, const nsnt_estimator_cfg_t *cfg,
 /* Advances the estimate to t_us with the wheel speeds measured over the
  * period that just ended and the joint angles measured now. Before the first
  * fix only the time advances. Returns NSNT_ERR_SENSOR (estimate unchanged but
- * re-stamped) for a non-finite input. */
+ * re-stamped) for a non-finite input or a t_us before the newest prediction.
+ * The predictor checks its own output: a pose that is not finite (an absurd
+ * but finite odometry sample overflows it) is not kept; the estimate drops
+ * its fix, keeps the last finite pose, starts again from the next camera
+ * sample (NSNT_FUSE_FIRST_FIX) and this returns NSNT_ERR_ESTIMATE_NONFINITE. */
 nsnt_status_t nsnt_estimator_predict(nsnt_estimator_t *est, uint32_t t_us, nsnt_wheel_speeds_t wheels,
                                      const float *beta_rad);
 
@@ -104,8 +111,19 @@ nsnt_pose_t nsnt_estimator_pose(const nsnt_estimator_t *est);
 int16_t nsnt_estimator_has_fix(const nsnt_estimator_t *est);
 
 /* Returns 1 when no camera sample was accepted within silence_timeout_s before now_us
- * (before the first fix: since init). */
+ * (before the first fix: since init). The silence is quiet_us (the advances of
+ * the predictions) plus the time from the newest prediction to now_us when
+ * that is ahead of it: a clock that steps back or forward by any amount,
+ * 2^31 us and more included, can make the silence come sooner, never later. */
 int16_t nsnt_estimator_silent(const nsnt_estimator_t *est, uint32_t now_us);
+
+/* Moves every time stamp of the estimate by one amount so that the newest
+ * prediction is stamped newest_us, keeping the poses, quiet_us and the
+ * spacing of the history: after the HAL clock stepped (the control task's
+ * clock check), the next prediction then spans one period of the new clock
+ * instead of the step, and camera samples stamped by the new clock are
+ * fused at the right place. */
+void nsnt_estimator_rebase(nsnt_estimator_t *est, uint32_t newest_us);
 
 #ifdef __cplusplus
 }

@@ -20,27 +20,33 @@ extern "C" {
 
 typedef enum {
     NSNT_OK = 0,
-    NSNT_ERR_NULL = 1,               /* a required pointer was NULL */
-    NSNT_ERR_NONFINITE = 2,          /* a parameter or input is NaN or infinite */
-    NSNT_ERR_N_RANGE = 3,            /* number of trailers outside 1..NSNT_MAX_TRAILERS */
-    NSNT_ERR_LENGTH = 4,             /* a trailer length L_i <= 0 */
-    NSNT_ERR_A1_ZERO_OFFSET = 5,     /* assumption A1 broken: L_hi == 0 (J_i^-1 does not exist) */
-    NSNT_ERR_A3_OFFSET_TOO_LONG = 6, /* assumption A3 broken: L_hi < 0 and |L_hi| >= L_i */
-    NSNT_ERR_TRACTOR = 7,            /* wheel radius or track width <= 0, or omega_m < 0 */
-    NSNT_ERR_RATE = 8,               /* control rate <= 0 */
-    NSNT_ERR_GAIN = 9,               /* an outer-loop gain outside its admissible range */
-    NSNT_ERR_LAW = 10,               /* unknown outer-loop law */
-    NSNT_ERR_REF_PARAM = 11,         /* a reference parameter outside its range */
-    NSNT_ERR_REF_SPEED_ZERO = 12,    /* condition C2 broken: the reference speed vanishes */
-    NSNT_ERR_SENSOR = 13,            /* a sensor reading is missing or not finite */
-    NSNT_ERR_NOT_INITIALISED = 14,   /* a step was called before a successful init */
-    NSNT_ERR_NO_DATA = 15,           /* no new sample is waiting (not an error for a poll) */
-    NSNT_ERR_NO_FIX = 16,            /* the pose estimate waits for its first camera fix */
-    NSNT_ERR_CAMERA_SILENT = 17,     /* no camera fix for too long: controlled stop (latched) */
-    NSNT_ERR_WHEEL_PI = 18,          /* a wheel PI gain, output limit or period outside its range */
-    NSNT_ERR_ESTIMATOR = 19,         /* an estimator gain, gate or silence timeout outside its range */
-    NSNT_ERR_STOP_RAMP = 20,         /* the controlled stop's ramp duration is not finite and > 0 */
-    NSNT_STATUS_COUNT = 21
+    NSNT_ERR_NULL = 1,                /* a required pointer was NULL */
+    NSNT_ERR_NONFINITE = 2,           /* a parameter or input is NaN or infinite */
+    NSNT_ERR_N_RANGE = 3,             /* number of trailers outside 1..NSNT_MAX_TRAILERS */
+    NSNT_ERR_LENGTH = 4,              /* a trailer length L_i <= 0 */
+    NSNT_ERR_A1_ZERO_OFFSET = 5,      /* assumption A1 broken: L_hi == 0 (J_i^-1 does not exist) */
+    NSNT_ERR_A3_OFFSET_TOO_LONG = 6,  /* assumption A3 broken: L_hi < 0 and |L_hi| >= L_i */
+    NSNT_ERR_TRACTOR = 7,             /* wheel radius or track width <= 0, or omega_m < 0 */
+    NSNT_ERR_RATE = 8,                /* control rate <= 0 */
+    NSNT_ERR_GAIN = 9,                /* an outer-loop gain outside its admissible range */
+    NSNT_ERR_LAW = 10,                /* unknown outer-loop law */
+    NSNT_ERR_REF_PARAM = 11,          /* a reference parameter outside its range */
+    NSNT_ERR_REF_SPEED_ZERO = 12,     /* condition C2 broken: the reference speed vanishes */
+    NSNT_ERR_SENSOR = 13,             /* a sensor reading is missing or not finite */
+    NSNT_ERR_NOT_INITIALISED = 14,    /* a step was called before a successful init */
+    NSNT_ERR_NO_DATA = 15,            /* no new sample is waiting (not an error for a poll) */
+    NSNT_ERR_NO_FIX = 16,             /* the pose estimate waits for its first camera fix */
+    NSNT_ERR_CAMERA_SILENT = 17,      /* no camera fix for too long: controlled stop (latched) */
+    NSNT_ERR_WHEEL_PI = 18,           /* a wheel PI gain, output limit or period outside its range */
+    NSNT_ERR_ESTIMATOR = 19,          /* an estimator gain, gate or silence timeout outside its range */
+    NSNT_ERR_STOP_RAMP = 20,          /* the controlled stop's ramp duration is not finite and > 0 */
+    NSNT_ERR_CLOCK_STEP = 21,         /* the HAL clock stepped: not one period (+- half) since the last step */
+    NSNT_ERR_ESTIMATE_NONFINITE = 22, /* the predicted pose was not finite: the estimate waits for a new fix */
+    NSNT_ERR_SCALE_OVERFLOW = 23,     /* a wheel speed over omega_m overflowed float: no usable command */
+    NSNT_ERR_JOINT_LIMIT_CFG = 24,    /* a joint limit is neither 0 (none) nor in (0, pi] */
+    NSNT_ERR_JOINT_LIMIT = 25,        /* a joint angle reached its limit: controlled stop */
+    NSNT_ERR_NO_WHEEL_LIMIT = 26,     /* a vehicle image needs a finite wheel speed limit omega_m > 0 */
+    NSNT_STATUS_COUNT = 27
 } nsnt_status_t;
 
 /* Warning bits (nsnt_check_t.warnings). */

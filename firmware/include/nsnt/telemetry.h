@@ -14,15 +14,21 @@
 extern "C" {
 #endif
 
-/* Fault bits (nsnt_telemetry_t.faults). The task zeroes the period's wheel
- * command on each, except NSNT_FAULT_CAMERA_SILENT, which it ramps to zero;
- * what the fast loop does beyond that is the fault policy (nsnt/fast_loop.h). */
+/* Fault bits (nsnt_telemetry_t.faults; 16 bits on CAN). The task zeroes the
+ * period's wheel command on each, except NSNT_FAULT_CAMERA_SILENT, which it
+ * ramps to zero, and NSNT_FAULT_CLOCK_STEP and NSNT_FAULT_JOINT_LIMIT, whose
+ * command the fast loop ramps to zero; what the fast loop does beyond that is
+ * the fault policy (nsnt/fast_loop.h). */
 #define NSNT_FAULT_NONE          0x0000u
 #define NSNT_FAULT_SENSOR        0x0001u /* a joint angle or the pose estimate was not finite or missing */
 #define NSNT_FAULT_REFERENCE     0x0002u /* the reference broke C2 at this instant */
 #define NSNT_FAULT_NONFINITE_CMD 0x0004u /* the law produced a non-finite command (replaced by zero) */
 #define NSNT_FAULT_NOT_INIT      0x0008u /* step before a successful init */
 #define NSNT_FAULT_CAMERA_SILENT 0x0010u /* no camera fix within the timeout: controlled stop, latched */
+#define NSNT_FAULT_CLOCK_STEP                                                                                          \
+    0x0020u /* the HAL clock did not advance one period (+- half a period) since the last step */
+#define NSNT_FAULT_ESTIMATE    0x0040u /* the pose estimate became non-finite: it restarts from the next camera fix */
+#define NSNT_FAULT_JOINT_LIMIT 0x0080u /* a joint angle reached its configured limit |beta_i| >= joint_limit_rad[i] */
 
 typedef struct {
     uint32_t step;         /* control period index k */

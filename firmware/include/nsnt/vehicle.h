@@ -40,6 +40,11 @@ nsnt_check_t nsnt_chain_check(const nsnt_chain_t *chain);
 /* Returns NSNT_ERR_TRACTOR unless r > 0, b > 0 and omega_m >= 0, all finite. */
 nsnt_check_t nsnt_tractor_check(const nsnt_tractor_t *tractor);
 
+/* Returns the check of a real vehicle's tractor: nsnt_tractor_check, and
+ * NSNT_ERR_NO_WHEEL_LIMIT for omega_m == 0 (no limit: the ideal SIL only,
+ * where nothing bounds the commanded wheel speed). */
+nsnt_check_t nsnt_tractor_check_limited(const nsnt_tractor_t *tractor);
+
 #ifdef __cplusplus
 }
 #endif

@@ -35,7 +35,11 @@ nsnt_wheel_speeds_t nsnt_wheels_from_twist(const nsnt_tractor_t *tractor, nsnt_t
 /* Returns the tractor velocity the wheel speeds produce (inverse of the above). */
 nsnt_twist_t nsnt_twist_from_wheels(const nsnt_tractor_t *tractor, nsnt_wheel_speeds_t wheels);
 
-/* Returns u0 scaled so that no wheel exceeds omega_m (off when omega_m == 0). */
+/* Returns u0 scaled so that no wheel exceeds omega_m (off when omega_m == 0:
+ * the ideal SIL only; a vehicle's configuration needs omega_m > 0,
+ * nsnt_tractor_check_limited). When |omega_wheel| / omega_m overflows float,
+ * scale is +inf and u0s, wheels are zeros (or NaN) that are no command: the
+ * caller checks scale (nsnt_controller_compute reports NSNT_ERR_SCALE_OVERFLOW). */
 nsnt_scaled_command_t nsnt_velocity_scale(const nsnt_tractor_t *tractor, nsnt_twist_t u0);
 
 #ifdef __cplusplus
