@@ -40,7 +40,7 @@ nsnt_check_t nsnt_controller_cfg_check(const nsnt_controller_cfg_t *cfg)
     }
     for (i = 0u; i < cfg->model.n_trailers; ++i) {
         const float limit_rad = cfg->joint_limit_rad[i];
-        const int16_t none = (int16_t)(!(limit_rad > 0.0f) && !(limit_rad < 0.0f));
+        const int16_t none = (int16_t)(nsnt_isfinite(limit_rad) && !(limit_rad > 0.0f) && !(limit_rad < 0.0f));
         if (!none && !(nsnt_isfinite(limit_rad) && limit_rad > 0.0f && limit_rad <= NSNT_PI_F)) {
             return nsnt_check_make(NSNT_ERR_JOINT_LIMIT_CFG, (uint16_t)(i + 1u), warnings);
         }

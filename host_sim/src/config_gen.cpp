@@ -137,6 +137,7 @@ void write_controller(Writer &w, const nsnt_controller_cfg_t &c) {
     w.close(2);
     w.close(1);
     w.f(1, "rate_hz", c.rate_hz);
+    write_floats(w, 1, "joint_limit_rad", c.joint_limit_rad, c.model.n_trailers);
 }
 
 void write_estimator(Writer &w, const nsnt_estimator_cfg_t &e) {
@@ -291,6 +292,15 @@ int config_gen_main(int argc, char **argv, std::ostream &out, std::ostream &err)
     const ParseResult parsed = load_scenario(scenario_path);
     if (!parsed.ok()) {
         err << "nsnt-config-gen: " << parsed.error.str() << "\n";
+        return 2;
+    }
+    // The file configures a vehicle's firmware: "no limit" (max_wheel_speed 0)
+    // is for the ideal SIL only, where nothing bounds the commanded wheel speed.
+    const nsnt_controller_cfg_t controller = controller_cfg(*parsed.scenario);
+    if (nsnt_tractor_check_limited(&controller.tractor).status == NSNT_ERR_NO_WHEEL_LIMIT) {
+        err << "nsnt-config-gen: " << scenario_path
+            << ": vehicle.tractor.max_wheel_speed: a vehicle's firmware needs a wheel speed limit > 0 "
+               "(0, no limit, is for the ideal SIL only)\n";
         return 2;
     }
     const CConfigFiles files = c_config_files(*parsed.scenario, name, base_name(out_h));

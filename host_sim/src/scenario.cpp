@@ -92,6 +92,9 @@ nsnt_controller_cfg_t controller_cfg(const Scenario &scenario) {
     cfg.outer.kanayama.ktheta_pm = static_cast<float>(scenario.outer_loop.kanayama.ktheta_pm);
     cfg.reference = to_nsnt_ref(scenario.reference);
     cfg.rate_hz = static_cast<float>(scenario.rate_hz);
+    for (std::size_t i = 0; i < scenario.vehicle.size() && i < NSNT_MAX_TRAILERS; ++i) {
+        cfg.joint_limit_rad[i] = static_cast<float>(scenario.vehicle[i].joint_limit_rad);
+    }
     return cfg;
 }
 

@@ -4,6 +4,8 @@
 // problem found is returned with its key path and line.
 #include "nsnt/sim/scenario.hpp"
 
+#include "nsnt/sim/model/angles.hpp"
+
 #include "number_format.hpp"
 #include "scenario_realistic_parser.hpp"
 #include "yaml_reader.hpp"
@@ -65,10 +67,24 @@ Chain read_chain(const std::string &file, const YAML::Node &list, const YAML::No
         const std::string item_path = path + "[" + std::to_string(i) + "]";
         // An empty item ("-" alone) has no line of its own in yaml-cpp: cite the list's key.
         const MapReader item(file, list[i], item_path, detail::where(list[i], anchor));
-        item.restrict({"L", "Lh"});
+        // A joint limit belongs to the vehicle (the controller's configuration reads it from there).
+        const bool vehicle = path == "vehicle.trailers";
+        if (vehicle) {
+            item.restrict({"L", "Lh", "joint_limit"});
+        } else {
+            item.restrict({"L", "Lh"});
+        }
         Trailer t;
         t.L_m = item.number("L");
         t.Lh_m = item.number("Lh");
+        if (vehicle && item.has("joint_limit")) {
+            t.joint_limit_rad = item.number("joint_limit");
+            if (!(t.joint_limit_rad > 0.0 && t.joint_limit_rad <= kPi)) {
+                fail_at(file, item.require("joint_limit"), item_path + ".joint_limit",
+                        "joint limit must be in (0, pi] rad, got " + g9_text(t.joint_limit_rad) + " (trailer " +
+                            std::to_string(i + 1) + ")");
+            }
+        }
         chain.push_back(t);
         nodes.items.push_back(list[i]);
         nodes.L.push_back(item.require("L"));

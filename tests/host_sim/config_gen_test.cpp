@@ -92,6 +92,7 @@ TEST(ConfigGen, CompiledEaFileEqualsTheSimulatorsConfigurationBitForBit) {
     expect_same_bits(&g.reference.lissajous.ax_m, &c.reference.lissajous.ax_m, 8, "lissajous");
     expect_same_bits(&g.reference.line.x0_m, &c.reference.line.x0_m, 4, "line");
     expect_same_bits(&g.rate_hz, &c.rate_hz, 1, "rate_hz");
+    expect_same_bits(g.joint_limit_rad, c.joint_limit_rad, NSNT_MAX_TRAILERS, "joint_limit_rad");
 
     const nsnt_estimator_cfg_t e = nsnt::sim::estimator_cfg(*parsed.scenario);
     const nsnt_estimator_cfg_t &ge = nsnt_ea_estimator;
@@ -288,3 +289,39 @@ TEST(ConfigGen, UnwritableOutputExitsOneNamingThePath) {
 }
 
 } // namespace
+
+namespace {
+
+// Writes EA.yaml into dir with the text from replaced by to; returns its path.
+fs::path ea_with(const fs::path &dir, const std::string &from, const std::string &to) {
+    std::string text = read(NSNT_SCENARIO_DIR "/EA.yaml");
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos)
+        text.replace(at, from.size(), to);
+    const fs::path path = dir / "s.yaml";
+    std::ofstream(path) << text;
+    return path;
+}
+
+} // namespace
+
+TEST(ConfigGen, AScenarioWithoutAWheelLimitIsRefusedForTheFirmware) {
+    const fs::path dir = fresh_dir("no_limit");
+    const fs::path scenario = ea_with(dir, "max_wheel_speed: 10.0", "max_wheel_speed: 0");
+    ASSERT_TRUE(load_scenario(scenario.string()).ok()) << "the ideal SIL takes it";
+    std::string out, err;
+    EXPECT_EQ(run({scenario.string(), "--out", (dir / "x.c").string()}, &out, &err), 2);
+    EXPECT_NE(err.find("vehicle.tractor.max_wheel_speed"), std::string::npos) << err;
+    EXPECT_NE(err.find("ideal SIL only"), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(dir / "x.c"));
+}
+
+TEST(ConfigGen, JointLimitsAreWrittenPerTrailer) {
+    const fs::path dir = fresh_dir("joint_limit");
+    const fs::path scenario = ea_with(dir, "- {L: 0.229, Lh: 0.048}\n    - {L: 0.229, Lh: 0.048}",
+                                      "- {L: 0.229, Lh: 0.048, joint_limit: 1.5}\n    - {L: 0.229, Lh: 0.048}");
+    std::string out, err;
+    ASSERT_EQ(run({scenario.string(), "--out", (dir / "x.c").string()}, &out, &err), 0) << err;
+    EXPECT_NE(read(dir / "x.c").find(".joint_limit_rad = {1.5f, 0.0f, 0.0f},"), std::string::npos) << read(dir / "x.c");
+}

@@ -8,6 +8,7 @@
 
 extern "C" {
 #include "nsnt/control_task.h"
+#include "nsnt/fast_loop.h"
 #include "nsnt/hal_host.h"
 #include "nsnt_ea_scenario.h"
 }
@@ -355,6 +356,220 @@ TEST_F(ControlTask, AReferenceFaultReportsNoStaleReferenceOrError)
     EXPECT_FLOAT_EQ(task_.telemetry.e_N.x_m, 0.0f);
     EXPECT_FLOAT_EQ(task_.telemetry.ref.u.v_mps, 0.0f);
     EXPECT_EQ(task_.telemetry.jackknife_joints, 0u);
+}
+
+} // namespace
+
+namespace {
+
+// The clock check (nsnt/control_task.h): the HAL clock advances one period
+// +- half a period (5 ms at 100 Hz) from step to step, or the period raises
+// NSNT_FAULT_CLOCK_STEP.
+class ControlTaskClock : public ControlTaskEstimator {
+protected:
+    // Steps one period with the HAL clock at t_us; a camera pose stamped t_us
+    // is queued when camera is true. Returns the status.
+    nsnt_status_t period_at(uint32_t t_us, bool camera, float *wheel_abs)
+    {
+        nsnt_hal_host_set_time_us(t_us);
+        if (camera) {
+            const nsnt_pose_t z{-2.297f, 0.0f, 0.0f};
+            nsnt_hal_host_push_camera_pose(&z, t_us);
+        }
+        const nsnt_status_t s = nsnt_control_task_step(&task_);
+        float r, l;
+        nsnt_hal_host_wheel_command(&r, &l);
+        *wheel_abs = std::fabs(r) + std::fabs(l);
+        return s;
+    }
+
+    // Drives 100 periods from t0_us with the camera at 25 Hz; returns the clock of the last.
+    uint32_t drive_from(uint32_t t0_us)
+    {
+        float w = 0;
+        uint32_t t = t0_us;
+        for (uint32_t k = 0; k < 100; ++k, t += 10000u) {
+            EXPECT_EQ(period_at(t, k % 4 == 0, &w), NSNT_OK) << "k = " << k;
+        }
+        EXPECT_GT(w, 0.0f);
+        return t - 10000u;
+    }
+
+    // After a clock step to t_us at which the camera goes silent: one period
+    // with NSNT_FAULT_CLOCK_STEP whose command stands (the fast loop ramps
+    // it), then no clock fault, and the camera-silence stop after the 1 s
+    // timeout counted in periods (within two), whatever the step was.
+    void expect_step_then_silence_on_time(uint32_t t_us)
+    {
+        float w = 0;
+        EXPECT_EQ(period_at(t_us, false, &w), NSNT_ERR_CLOCK_STEP);
+        EXPECT_NE(task_.telemetry.faults & NSNT_FAULT_CLOCK_STEP, 0u);
+        EXPECT_NE(nsnt_hal_host_faults() & NSNT_FAULT_CLOCK_STEP, 0u) << "reported to the fast loop";
+        EXPECT_GT(w, 0.0f) << "the command stands for the fast loop's ramp";
+        // The last camera sample was stamped 3 periods before the step (k = 96 of drive_from).
+        int periods_to_stop = -1;
+        for (int i = 1; i < 400; ++i) {
+            t_us += 10000u;
+            const nsnt_status_t s = period_at(t_us, false, &w);
+            ASSERT_EQ(task_.telemetry.faults & NSNT_FAULT_CLOCK_STEP, 0u) << "a regular clock again, period " << i;
+            if (s == NSNT_ERR_CAMERA_SILENT) {
+                periods_to_stop = i;
+                break;
+            }
+        }
+        // 1 s after the fix of k = 96: 100 periods, of which 4 ran up to and including the step.
+        EXPECT_GE(periods_to_stop, 96 - 2);
+        EXPECT_LE(periods_to_stop, 96 + 2) << "the silence stop is neither delayed nor blinded by the step";
+    }
+};
+
+TEST_F(ControlTaskClock, JitterWithinHalfAPeriodIsNoFault)
+{
+    std::mt19937 rng(3);
+    std::uniform_int_distribution<int> jitter_us(-4900, 4900);
+    uint32_t t = 1000000u;
+    float w = 0;
+    for (uint32_t k = 0; k < 3000; ++k) {
+        t += static_cast<uint32_t>(10000 + jitter_us(rng));
+        ASSERT_EQ(period_at(t, k % 4 == 0, &w), NSNT_OK) << "k = " << k;
+        ASSERT_EQ(task_.telemetry.faults, NSNT_FAULT_NONE) << "k = " << k;
+    }
+    EXPECT_EQ(nsnt_hal_host_faults() & NSNT_FAULT_CLOCK_STEP, 0u);
+}
+
+TEST_F(ControlTaskClock, AStepBackIsAFaultAndDelaysNoSilenceStop)
+{
+    const uint32_t t = drive_from(5000000u);
+    expect_step_then_silence_on_time(t + 10000u - 3000000u); // 3 s back
+}
+
+TEST_F(ControlTaskClock, AStepForwardOf2To31UsIsAFaultAndBlindsNoSilenceStop)
+{
+    const uint32_t t = drive_from(5000000u);
+    expect_step_then_silence_on_time(t + 10000u + 0x80000000u);
+}
+
+TEST_F(ControlTaskClock, AStepForwardBeyond2To31UsIsAFaultAndBlindsNoSilenceStop)
+{
+    const uint32_t t = drive_from(5000000u);
+    expect_step_then_silence_on_time(t + 10000u + 0x80000000u + 1000000u);
+}
+
+TEST_F(ControlTaskClock, AStepJustOutsideTheToleranceIsAFaultAndAClockAtRestToo)
+{
+    const uint32_t t = drive_from(5000000u);
+    float w = 0;
+    EXPECT_EQ(period_at(t + 15001u, false, &w), NSNT_ERR_CLOCK_STEP) << "1.5 periods + 1 us";
+    EXPECT_EQ(period_at(t + 15001u, false, &w), NSNT_ERR_CLOCK_STEP) << "standing still";
+    EXPECT_EQ(period_at(t + 15001u + 5000u, false, &w), NSNT_OK) << "half a period: the edge of the tolerance";
+}
+
+TEST_F(ControlTaskClock, AfterAStepTheEstimateFusesTheNewClocksCameraSamples)
+{
+    const uint32_t t = drive_from(5000000u);
+    const uint32_t accepted = task_.telemetry.camera_accepted;
+    uint32_t t2 = t + 10000u + 0x80000000u;
+    float w = 0;
+    EXPECT_EQ(period_at(t2, true, &w), NSNT_ERR_CLOCK_STEP);
+    for (uint32_t k = 1; k < 200; ++k) {
+        t2 += 10000u;
+        ASSERT_EQ(period_at(t2, k % 4 == 0, &w), NSNT_OK) << "k = " << k;
+    }
+    EXPECT_EQ(task_.telemetry.camera_accepted, accepted + 50u) << "every sample of the new clock fused";
+    EXPECT_EQ(task_.telemetry.camera_rejected, 0u);
+}
+
+TEST_F(ControlTaskEstimator, AnAbsurdOdometrySampleRestartsTheEstimateFromTheNextFix)
+{
+    float w = 0;
+    uint32_t k = 0;
+    for (; k < 50; ++k)
+        ASSERT_EQ(period(k, k % 4 == 0, &w), NSNT_OK);
+    // Finite but absurd: the predicted pose overflows.
+    nsnt_hal_host_set_wheel_speeds(3e38f, 3e38f, 1);
+    EXPECT_EQ(period(k++, false, &w), NSNT_ERR_ESTIMATE_NONFINITE);
+    EXPECT_FLOAT_EQ(w, 0.0f);
+    EXPECT_EQ(task_.telemetry.faults, NSNT_FAULT_ESTIMATE) << "its own bit, not a sensor fault";
+    EXPECT_TRUE(std::isfinite(task_.telemetry.q_N.x_m) && std::isfinite(task_.telemetry.q_N.y_m) &&
+                std::isfinite(task_.telemetry.q_N.theta_rad));
+    nsnt_hal_host_set_wheel_speeds(0.0f, 0.0f, 1);
+    // Standing, as before a first fix, until the camera restarts the estimate.
+    EXPECT_EQ(period(k++, false, &w), NSNT_ERR_NO_FIX);
+    EXPECT_FLOAT_EQ(w, 0.0f);
+    EXPECT_EQ(task_.telemetry.faults, NSNT_FAULT_NONE);
+    EXPECT_EQ(period(k++, true, &w), NSNT_OK);
+    EXPECT_GT(w, 0.0f);
+    // The gate works again: an outlier a metre off is rejected.
+    const uint32_t rejected = task_.telemetry.camera_rejected;
+    nsnt_hal_host_set_time_us(k * 10000u);
+    const nsnt_pose_t far{-2.297f, 1.0f, 1.0f};
+    nsnt_hal_host_push_camera_pose(&far, k * 10000u);
+    EXPECT_EQ(nsnt_control_task_step(&task_), NSNT_OK);
+    EXPECT_EQ(task_.telemetry.camera_rejected, rejected + 1u);
+}
+
+TEST_F(ControlTask, AScaleThatOverflowsIsReportedNotASilentZero)
+{
+    nsnt_controller_cfg_t c = ea_cfg();
+    c.model.Lh_m[0] = 1e-30f;                 // legal for A1: J^-1 entries reach 1e29
+    c.tractor.max_wheel_speed_radps = 1e-10f; // a finite wheel speed of 1e30 over it is inf
+    ASSERT_EQ(nsnt_controller_cfg_check(&c).status, NSNT_OK);
+    nsnt_ref_gen_t gen;
+    ASSERT_EQ(nsnt_ref_init(&gen, &c.reference), NSNT_OK);
+    nsnt_controller_input_t in{};
+    in.beta_rad[0] = 0.3f;
+    in.beta_rad[1] = -0.2f;
+    in.beta_rad[2] = 0.1f;
+    in.q_N = {0.0f, 0.05f, -0.05f};
+    nsnt_telemetry_t tm{};
+    const nsnt_status_t s = nsnt_controller_compute(&c, &gen, 0.0f, &in, &tm);
+    ASSERT_TRUE(std::isfinite(tm.u0_raw.omega_radps) && std::isfinite(tm.u0_raw.v_mps))
+        << "the case under test: a finite cascade output";
+    EXPECT_EQ(s, NSNT_ERR_SCALE_OVERFLOW);
+    EXPECT_EQ(tm.status, NSNT_ERR_SCALE_OVERFLOW);
+    EXPECT_NE(tm.faults & NSNT_FAULT_NONFINITE_CMD, 0u) << "the fault policy stops the vehicle";
+    EXPECT_FLOAT_EQ(tm.wheel_right_radps, 0.0f);
+    EXPECT_FLOAT_EQ(tm.wheel_left_radps, 0.0f);
+}
+
+TEST_F(ControlTask, JointLimitsAreCheckedAndNameTheTrailer)
+{
+    nsnt_controller_cfg_t c = ea_cfg();
+    c.joint_limit_rad[0] = 1.0f;
+    c.joint_limit_rad[2] = static_cast<float>(M_PI);
+    EXPECT_EQ(nsnt_controller_cfg_check(&c).status, NSNT_OK) << "0 (none), 1 rad and pi";
+    for (const float bad : {-0.5f, 3.2f, NAN, INFINITY}) {
+        c.joint_limit_rad[1] = bad;
+        const nsnt_check_t r = nsnt_controller_cfg_check(&c);
+        EXPECT_EQ(r.status, NSNT_ERR_JOINT_LIMIT_CFG) << bad;
+        EXPECT_EQ(r.trailer_index, 2u) << bad;
+    }
+}
+
+TEST_F(ControlTask, AJointAtItsLimitIsAFaultWhoseCommandTheFastLoopRamps)
+{
+    nsnt_controller_cfg_t c = ea_cfg();
+    c.joint_limit_rad[1] = 1.0f;
+    ASSERT_EQ(nsnt_control_task_init(&task_, &c).status, NSNT_OK);
+    const nsnt_pose_t q{0.0f, 0.03f, -0.02f};
+    const float below[3] = {0.0f, -0.999f, 0.0f};
+    feed(below, q);
+    EXPECT_EQ(nsnt_control_task_step(&task_), NSNT_OK);
+    EXPECT_EQ(task_.telemetry.faults, NSNT_FAULT_NONE);
+    const float at[3] = {0.0f, -1.0f, 0.0f};
+    feed(at, q);
+    EXPECT_EQ(nsnt_control_task_step(&task_), NSNT_ERR_JOINT_LIMIT);
+    EXPECT_EQ(task_.telemetry.faults, NSNT_FAULT_JOINT_LIMIT);
+    EXPECT_NE(nsnt_hal_host_faults() & NSNT_FAULT_JOINT_LIMIT, 0u);
+    EXPECT_GT(std::fabs(task_.telemetry.wheel_right_radps) + std::fabs(task_.telemetry.wheel_left_radps), 0.0f)
+        << "the command stands: the fast loop's ramp stops the vehicle along it";
+    EXPECT_EQ(nsnt_fault_reaction(NSNT_FAULT_SOURCE_CORE, NSNT_FAULT_JOINT_LIMIT), NSNT_REACT_RAMP_CUT);
+    const float beyond[3] = {0.0f, 0.0f, 0.0f};
+    const float wound[3] = {0.0f, 6.0f, 0.0f}; // a full turn and more
+    feed(wound, q);
+    EXPECT_EQ(nsnt_control_task_step(&task_), NSNT_ERR_JOINT_LIMIT);
+    feed(beyond, q);
+    EXPECT_EQ(nsnt_control_task_step(&task_), NSNT_OK) << "the core does not latch; the fast loop does";
 }
 
 } // namespace

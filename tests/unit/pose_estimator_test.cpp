@@ -193,4 +193,101 @@ TEST(PoseEstimator, NonFiniteOdometryKeepsTheEstimate)
     EXPECT_FLOAT_EQ(nsnt_estimator_pose(&est).x_m, 0.3f);
 }
 
+TEST(PoseEstimator, APredictionThatIsNotFiniteDropsTheFixAndKeepsTheLastPose)
+{
+    const nsnt_estimator_cfg_t c = cfg_one_trailer();
+    nsnt_estimator_t est;
+    nsnt_estimator_init(&est, &c, 0);
+    const nsnt_pose_t start{0.2f, 0.3f, -0.1f};
+    ASSERT_EQ(nsnt_estimator_fuse(&est, &start, 0), NSNT_FUSE_FIRST_FIX);
+    const float beta[1] = {0.0f};
+    // Finite but absurd wheel speeds: v0 overflows to inf, the pose to inf or NaN.
+    EXPECT_EQ(nsnt_estimator_predict(&est, kPeriodUs, nsnt_wheel_speeds_t{3e38f, 3e38f}, beta),
+              NSNT_ERR_ESTIMATE_NONFINITE);
+    EXPECT_FALSE(nsnt_estimator_has_fix(&est));
+    const nsnt_pose_t kept = nsnt_estimator_pose(&est);
+    EXPECT_FLOAT_EQ(kept.x_m, 0.3f);
+    EXPECT_FLOAT_EQ(kept.y_m, -0.1f);
+    EXPECT_FLOAT_EQ(kept.theta_rad, 0.2f);
+    // The next camera sample restarts the estimate, wherever it is.
+    ASSERT_EQ(nsnt_estimator_predict(&est, 2 * kPeriodUs, nsnt_wheel_speeds_t{0.0f, 0.0f}, beta), NSNT_OK);
+    const nsnt_pose_t z{0.1f, 2.0f, 1.0f};
+    EXPECT_EQ(nsnt_estimator_fuse(&est, &z, 2 * kPeriodUs), NSNT_FUSE_FIRST_FIX);
+    EXPECT_FLOAT_EQ(nsnt_estimator_pose(&est).x_m, 2.0f);
+    // And the gate judges the next samples against a finite estimate.
+    const nsnt_pose_t outlier{0.1f, 3.0f, 1.0f};
+    EXPECT_EQ(nsnt_estimator_fuse(&est, &outlier, 2 * kPeriodUs), NSNT_FUSE_GATED);
+}
+
+// Predicts from t0_us in steps of one period for n periods; returns the clock after the last.
+uint32_t predict_standing(nsnt_estimator_t *est, uint32_t t0_us, int n)
+{
+    const float beta[1] = {0.0f};
+    uint32_t t = t0_us;
+    for (int i = 0; i < n; ++i) {
+        t += kPeriodUs;
+        (void)nsnt_estimator_predict(est, t, nsnt_wheel_speeds_t{0.0f, 0.0f}, beta);
+    }
+    return t;
+}
+
+TEST(PoseEstimator, SilenceCountsTheAdvancesOfThePredictionsWhateverTheClockDoes)
+{
+    const nsnt_estimator_cfg_t c = cfg_one_trailer(); // timeout 1 s
+    const nsnt_pose_t origin{0.0f, 0.0f, 0.0f};
+    const float beta[1] = {0.0f};
+    // No jump, 2^31 us and more ahead, 3 s back: the last three read as a
+    // clock going back (a prediction that spans nothing).
+    for (const uint32_t jump_us : {0u, 0x80000000u, 0x80000000u + 1000000u, 0u - 3000000u}) {
+        SCOPED_TRACE(jump_us);
+        nsnt_estimator_t est;
+        nsnt_estimator_init(&est, &c, 5000000u);
+        ASSERT_EQ(nsnt_estimator_fuse(&est, &origin, 5000000u), NSNT_FUSE_FIRST_FIX);
+        uint32_t t = predict_standing(&est, 5000000u, 50); // 0.5 s quiet
+        t += jump_us + kPeriodUs;
+        const nsnt_status_t s = nsnt_estimator_predict(&est, t, nsnt_wheel_speeds_t{0.0f, 0.0f}, beta);
+        EXPECT_EQ(s, jump_us == 0u ? NSNT_OK : NSNT_ERR_SENSOR);
+        const int counted = jump_us == 0u ? 51 : 50; // periods of quiet so far
+        t = predict_standing(&est, t, 96 - counted);
+        EXPECT_FALSE(nsnt_estimator_silent(&est, t)) << "0.96 s of predictions after the fix";
+        t = predict_standing(&est, t, 6);
+        EXPECT_TRUE(nsnt_estimator_silent(&est, t)) << "silent after 1 s of predictions, not delayed by the jump";
+    }
+    // A jump ahead by less than 2^31 us reads as time that passed: silent at once, the safe side.
+    nsnt_estimator_t est;
+    nsnt_estimator_init(&est, &c, 5000000u);
+    ASSERT_EQ(nsnt_estimator_fuse(&est, &origin, 5000000u), NSNT_FUSE_FIRST_FIX);
+    const uint32_t t = predict_standing(&est, 5000000u, 50) + 1000000u;
+    EXPECT_EQ(nsnt_estimator_predict(&est, t, nsnt_wheel_speeds_t{0.0f, 0.0f}, beta), NSNT_OK);
+    EXPECT_TRUE(nsnt_estimator_silent(&est, t));
+}
+
+TEST(PoseEstimator, ARebaseMovesTheStampsAndKeepsThePosesAndTheSilence)
+{
+    const nsnt_estimator_cfg_t c = cfg_one_trailer();
+    nsnt_estimator_t est;
+    nsnt_estimator_init(&est, &c, 0);
+    const nsnt_pose_t start{0.0f, 0.0f, 0.0f};
+    ASSERT_EQ(nsnt_estimator_fuse(&est, &start, 0), NSNT_FUSE_FIRST_FIX);
+    const float beta[1] = {0.0f};
+    uint32_t t = 0;
+    for (int i = 0; i < 30; ++i) {
+        t += kPeriodUs;
+        ASSERT_EQ(nsnt_estimator_predict(&est, t, nsnt_wheel_speeds_t{2.0f, 2.0f}, beta), NSNT_OK);
+    }
+    const float x_before = nsnt_estimator_pose(&est).x_m;
+    const uint32_t quiet_before = est.quiet_us;
+    // The clock stepped by 2^31 + 12345 us: the task re-stamps one period before the new time.
+    const uint32_t now = t + 0x80000000u + 12345u;
+    nsnt_estimator_rebase(&est, now - kPeriodUs);
+    EXPECT_FLOAT_EQ(nsnt_estimator_pose(&est).x_m, x_before);
+    EXPECT_EQ(est.quiet_us, quiet_before);
+    ASSERT_EQ(nsnt_estimator_predict(&est, now, nsnt_wheel_speeds_t{2.0f, 2.0f}, beta), NSNT_OK);
+    // 0.1 m/s over one period, not over the step.
+    EXPECT_NEAR(nsnt_estimator_pose(&est).x_m - x_before, 0.001f, 1e-6f);
+    // A sample of the new clock, taken 5 periods ago at the pose of then, is fused.
+    const nsnt_pose_t then{0.0f, x_before - 0.004f, 0.0f};
+    EXPECT_EQ(nsnt_estimator_fuse(&est, &then, now - 5u * kPeriodUs), NSNT_FUSE_ACCEPTED);
+}
+
 } // namespace

@@ -110,4 +110,14 @@ TEST(TractorCheck, RadiusTrackAndLimitAreChecked)
     EXPECT_EQ(nsnt_tractor_check(&t).status, NSNT_ERR_NONFINITE);
 }
 
+TEST(TractorCheck, AVehicleNeedsAWheelLimit)
+{
+    nsnt_tractor_t t{0.05f, 0.3f, 10.0f};
+    EXPECT_EQ(nsnt_tractor_check_limited(&t).status, NSNT_OK);
+    t.max_wheel_speed_radps = 0.0f; // no limit: the ideal SIL only
+    EXPECT_EQ(nsnt_tractor_check_limited(&t).status, NSNT_ERR_NO_WHEEL_LIMIT);
+    t = {0.0f, 0.3f, 10.0f};
+    EXPECT_EQ(nsnt_tractor_check_limited(&t).status, NSNT_ERR_TRACTOR) << "the plain check comes first";
+}
+
 } // namespace

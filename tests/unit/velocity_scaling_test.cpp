@@ -86,4 +86,13 @@ TEST(VelocityScaling, PassesCommandsWithinTheLimitAndSwitchesOffAtZero)
     EXPECT_FLOAT_EQ(o.u0s.v_mps, big.v_mps);
 }
 
+TEST(VelocityScaling, AWheelSpeedThatOverflowsOverTheLimitGivesAnInfiniteScale)
+{
+    // A finite command whose wheel speed over omega_m is beyond float: the
+    // scale says so (the controller reports it), the zeros are no command.
+    const nsnt_tractor_t t{0.05f, 0.3f, 1e-10f};
+    const nsnt_scaled_command_t s = nsnt_velocity_scale(&t, nsnt_twist_t{0.0f, 1e30f});
+    EXPECT_TRUE(std::isinf(s.scale));
+}
+
 } // namespace

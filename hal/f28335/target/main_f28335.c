@@ -147,8 +147,12 @@ int main(void)
     flash_wait_states();
     (void)nsnt_f28_board_init(&nsnt_f28_robot_hal, &isrs, NSNT_CAN_ID_CAMERA_POSE, NSNT_CAN_ID_OPERATOR_COMMAND);
     nsnt_f28_hal_set_stack(nsnt_f28_stack_start, nsnt_f28_stack_end);
-    /* A bad configuration leaves the task uninitialised: it then commands zero. */
-    (void)nsnt_control_task_init(&g_task, &nsnt_f28_robot_controller);
+    /* A bad configuration leaves the task uninitialised: it then commands
+     * zero. The robot's also needs a wheel speed limit (no limit, 0, is for
+     * the ideal SIL only). */
+    if (nsnt_tractor_check_limited(&nsnt_f28_robot_controller.tractor).status == NSNT_OK) {
+        (void)nsnt_control_task_init(&g_task, &nsnt_f28_robot_controller);
+    }
     (void)nsnt_control_task_use_estimator(&g_task, &nsnt_f28_robot_estimator, NSNT_F28_ROBOT_STOP_RAMP_S);
     IER = NSNT_F28_IER_CONTROL | NSNT_F28_IER_CAN | NSNT_F28_IER_FAST_LOOP;
     NSNT_F28_ENABLE_REALTIME_DEBUG();

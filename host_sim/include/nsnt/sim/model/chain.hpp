@@ -20,8 +20,9 @@ namespace nsnt::sim {
 
 // One trailer's geometry.
 struct Trailer {
-    double L_m = 0.0;  // hitch joint i to the axle midpoint of trailer i [m], > 0
-    double Lh_m = 0.0; // axle midpoint of segment i-1 to joint i [m]; > 0 when the joint is behind it
+    double L_m = 0.0;             // hitch joint i to the axle midpoint of trailer i [m], > 0
+    double Lh_m = 0.0;            // axle midpoint of segment i-1 to joint i [m]; > 0 when the joint is behind it
+    double joint_limit_rad = 0.0; // |beta_i| at which the controller stops [rad], (0, pi]; 0: none
 };
 
 // The trailer chain; element [i-1] is trailer i. Sized once at setup.
