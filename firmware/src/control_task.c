@@ -26,6 +26,7 @@ nsnt_check_t nsnt_control_task_init(nsnt_control_task_t *task, const nsnt_contro
     task->dt_s = 1.0f / c.rate_hz;
     task->period_us = (uint32_t)(1.0e6f / c.rate_hz + 0.5f);
     (void)nsnt_ref_init(&task->ref_gen, &task->cfg.reference); /* already checked above */
+    (void)nsnt_ref_set_rate(&task->ref_gen, c.rate_hz);
     task->initialised = 1;
     return check;
 }
@@ -64,7 +65,7 @@ nsnt_check_t nsnt_control_task_use_estimator(nsnt_control_task_t *task, const ns
  * odometry, fuse what the camera sent. Returns NSNT_OK, NSNT_ERR_SENSOR,
  * NSNT_ERR_ESTIMATE_NONFINITE, NSNT_ERR_NO_FIX or NSNT_ERR_CAMERA_SILENT, and
  * writes the estimate to q_N. */
-static nsnt_status_t estimate_pose(nsnt_control_task_t *task, uint32_t now_us, float t_s, const float *beta_rad,
+static nsnt_status_t estimate_pose(nsnt_control_task_t *task, uint32_t now_us, const float *beta_rad,
                                    int16_t joint_angles_ok, nsnt_pose_t *q_N)
 {
     nsnt_estimator_t *est = &task->estimator;
@@ -89,10 +90,10 @@ static nsnt_status_t estimate_pose(nsnt_control_task_t *task, uint32_t now_us, f
             /* The camera's heading is wrapped, the reference's continuous:
              * start the estimate on the reference's side of +-pi, or Phi^S
              * (not 2pi-periodic in e_theta) would turn a full circle.
-             * Sampling the reference at t_s here changes nothing for the
-             * controller, which samples the same instant. */
+             * Sampling the reference at this period here changes nothing
+             * for the controller, which samples the same instant. */
             nsnt_ref_sample_t ref;
-            if (nsnt_ref_sample(&task->ref_gen, t_s, &ref) == NSNT_OK) {
+            if (nsnt_ref_sample_step(&task->ref_gen, task->step, &ref) == NSNT_OK) {
                 nsnt_estimator_align_heading(est, ref.pose.theta_rad);
             }
         }
@@ -268,10 +269,12 @@ static int16_t take_start(nsnt_control_task_t *task)
         /* The reference afresh: its heading continued from t = 0, not from
          * where the free-running one had turned to. */
         (void)nsnt_ref_init(&task->ref_gen, &task->cfg.reference); /* checked at init */
+        (void)nsnt_ref_set_rate(&task->ref_gen, task->cfg.rate_hz);
+        task->heading_turns = 0;
         /* The estimate was aligned to the free-running reference's heading:
          * bring it within pi of the new one (whole turns, the same pose). */
         if (task->use_estimator && nsnt_estimator_has_fix(&task->estimator) &&
-            nsnt_ref_sample(&task->ref_gen, (float)step * task->dt_s, &ref) == NSNT_OK) {
+            nsnt_ref_sample_step(&task->ref_gen, step, &ref) == NSNT_OK) {
             nsnt_estimator_align_heading(&task->estimator, ref.pose.theta_rad);
         }
     }
@@ -294,6 +297,7 @@ nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
     int16_t inputs_ok;
     int16_t holding = 0;
     int16_t clock_step;
+    int32_t turns;
     uint32_t now_us;
 
     tm->step = task->step;
@@ -314,16 +318,30 @@ nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
         tm->step = task->step;
     }
 
+    /* Long runs: whole turns off the reference heading, and as many off
+     * every heading compared with it (the estimate now, the HAL's pose from
+     * here on), so that no float heading grows with run time. */
+    turns = nsnt_ref_rebase_heading(&task->ref_gen);
+    if (turns != 0) {
+        task->heading_turns += turns;
+        if (task->use_estimator) {
+            const float theta_rad = nsnt_estimator_pose(&task->estimator).theta_rad;
+            nsnt_estimator_align_heading(&task->estimator, theta_rad - (float)turns * NSNT_TWO_PI_F);
+        }
+    }
+
     /* inputs_ok: the joint angles, the wheel speeds (with the estimator) and
      * the pose were all read. */
     inputs_ok = (int16_t)(nsnt_hal_read_joint_angles(in.beta_rad, n) == NSNT_OK);
     if (task->use_estimator) {
-        pose_status = estimate_pose(task, now_us, (float)task->step * task->dt_s, in.beta_rad, inputs_ok, &in.q_N);
+        pose_status = estimate_pose(task, now_us, in.beta_rad, inputs_ok, &in.q_N);
         if (pose_status == NSNT_ERR_SENSOR) {
             inputs_ok = 0;
         }
     } else if (nsnt_hal_read_guidance_pose(&in.q_N) != NSNT_OK) {
         inputs_ok = 0;
+    } else if (task->heading_turns != 0) {
+        in.q_N.theta_rad -= (float)task->heading_turns * NSNT_TWO_PI_F;
     }
     if (!inputs_ok) {
         /* A missing reading is treated like a non-finite one: the law
@@ -334,9 +352,9 @@ nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
     }
 
     /* Reference time from the period counter, not the clock: it cannot
-     * drift or jump. In float its error is ~6e-8 relative: 7 us at 120 s,
-     * 0.2 ms after an hour. */
-    status = nsnt_controller_compute(&task->cfg, &task->ref_gen, (float)task->step * task->dt_s, &in, tm);
+     * drift or jump; its phase is taken from the counter in integers
+     * (nsnt_ref_sample_step), so it keeps its precision however long the run. */
+    status = nsnt_controller_compute_step(&task->cfg, &task->ref_gen, task->step, &in, tm);
     if (pose_status == NSNT_ERR_CAMERA_SILENT && !task->stopping) {
         task->stopping = 1;
         task->stop_step = task->step;

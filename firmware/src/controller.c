@@ -86,8 +86,25 @@ void nsnt_controller_command_zero(nsnt_telemetry_t *tm)
     tm->jackknife_joints = 0u;
 }
 
+static nsnt_status_t compute(const nsnt_controller_cfg_t *cfg, nsnt_ref_gen_t *gen, float t_s, const uint32_t *step,
+                             const nsnt_controller_input_t *in, nsnt_telemetry_t *tm);
+
 nsnt_status_t nsnt_controller_compute(const nsnt_controller_cfg_t *cfg, nsnt_ref_gen_t *gen, float t_s,
                                       const nsnt_controller_input_t *in, nsnt_telemetry_t *tm)
+{
+    return compute(cfg, gen, t_s, NULL, in, tm);
+}
+
+nsnt_status_t nsnt_controller_compute_step(const nsnt_controller_cfg_t *cfg, nsnt_ref_gen_t *gen, uint32_t step,
+                                           const nsnt_controller_input_t *in, nsnt_telemetry_t *tm)
+{
+    return compute(cfg, gen, (float)step * (1.0f / cfg->rate_hz), &step, in, tm);
+}
+
+/* One period at t_s; the reference at period *step when step is not NULL,
+ * else at t_s. */
+static nsnt_status_t compute(const nsnt_controller_cfg_t *cfg, nsnt_ref_gen_t *gen, float t_s, const uint32_t *step,
+                             const nsnt_controller_input_t *in, nsnt_telemetry_t *tm)
 {
     const uint16_t n = cfg->model.n_trailers;
     const nsnt_twist_t zero = {0.0f, 0.0f};
@@ -107,7 +124,7 @@ nsnt_status_t nsnt_controller_compute(const nsnt_controller_cfg_t *cfg, nsnt_ref
     tm->faults = NSNT_FAULT_NONE;
     nsnt_controller_command_zero(tm);
 
-    status = nsnt_ref_sample(gen, t_s, &tm->ref);
+    status = (step != NULL) ? nsnt_ref_sample_step(gen, *step, &tm->ref) : nsnt_ref_sample(gen, t_s, &tm->ref);
     if (status != NSNT_OK) {
         /* No reference at this instant: report it as zero, not as the
          * previous period's. */

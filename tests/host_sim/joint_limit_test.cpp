@@ -78,19 +78,21 @@ constexpr const char *kThirdTrailer = "- {L: 0.229, Lh: 0.032}";
 } // namespace
 
 TEST(JointLimit, TheScenarioKeyReachesTheControllerConfiguration) {
-    const ParseResult p = parse_scenario(ea_with(kThirdTrailer, "- {L: 0.229, Lh: 0.032, joint_limit: 1.25}"), "j.yaml");
+    const ParseResult p =
+        parse_scenario(ea_with(kThirdTrailer, "- {L: 0.229, Lh: 0.032, joint_limit: 1.25}"), "j.yaml");
     ASSERT_TRUE(p.ok()) << p.error.str();
     const nsnt_controller_cfg_t c = controller_cfg(*p.scenario);
     EXPECT_FLOAT_EQ(c.joint_limit_rad[2], 1.25f);
     EXPECT_FLOAT_EQ(c.joint_limit_rad[0], 0.0f) << "optional: no limit";
-    const ParseResult pi = parse_scenario(ea_with(kThirdTrailer, "- {L: 0.229, Lh: 0.032, joint_limit: 3.141592653589793}"), "j.yaml");
+    const ParseResult pi =
+        parse_scenario(ea_with(kThirdTrailer, "- {L: 0.229, Lh: 0.032, joint_limit: 3.141592653589793}"), "j.yaml");
     EXPECT_TRUE(pi.ok()) << "pi itself is allowed: " << pi.error.str();
 }
 
 TEST(JointLimit, AJointLimitOutsideZeroToPiIsRefusedNamingTheKey) {
     for (const char *bad : {"0", "-0.5", "3.2"}) {
-        const ParseResult p =
-            parse_scenario(ea_with(kThirdTrailer, std::string("- {L: 0.229, Lh: 0.032, joint_limit: ") + bad + "}"), "j.yaml");
+        const ParseResult p = parse_scenario(
+            ea_with(kThirdTrailer, std::string("- {L: 0.229, Lh: 0.032, joint_limit: ") + bad + "}"), "j.yaml");
         ASSERT_FALSE(p.ok()) << bad;
         EXPECT_EQ(p.error.key, "vehicle.trailers[2].joint_limit") << bad;
         EXPECT_NE(p.error.str().find("(0, pi]"), std::string::npos) << p.error.str();
@@ -98,11 +100,11 @@ TEST(JointLimit, AJointLimitOutsideZeroToPiIsRefusedNamingTheKey) {
 }
 
 TEST(JointLimit, OnlyTheVehicleHasJointLimits) {
-    const ParseResult p = parse_scenario(
-        ea_with("  # no model: the controller uses the exact vehicle",
-                "  model: {trailers: [{L: 0.229, Lh: 0.048}, {L: 0.229, Lh: 0.048}, {L: 0.229, Lh: 0.032, joint_limit: 1.0}]}\n"
-                "  # no model: the controller uses the exact vehicle"),
-        "j.yaml");
+    const ParseResult p = parse_scenario(ea_with("  # no model: the controller uses the exact vehicle",
+                                                 "  model: {trailers: [{L: 0.229, Lh: 0.048}, {L: 0.229, Lh: 0.048}, "
+                                                 "{L: 0.229, Lh: 0.032, joint_limit: 1.0}]}\n"
+                                                 "  # no model: the controller uses the exact vehicle"),
+                                         "j.yaml");
     ASSERT_FALSE(p.ok());
     EXPECT_NE(p.error.key.find("controller.model.trailers[2]"), std::string::npos) << p.error.str();
 }

@@ -3,9 +3,12 @@
 // revolutions, the backward convention, and C2 errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 extern "C" {
+#include "nsnt/outer_loop.h"
 #include "nsnt/reference.h"
 }
 
@@ -148,3 +151,92 @@ TEST(Reference, ChecksRejectBadParameters)
 }
 
 } // namespace
+
+namespace {
+
+// The worst errors of a stretch of samples against the exact reference.
+struct StretchError {
+    double position_m = 0.0;      // |p - p_exact|
+    double heading_rad = 0.0;     // |theta - theta_exact| modulo 2 pi
+    double guidance_m = 0.0;      // |e_N| of a vehicle exactly on the exact reference
+    double phi_radps = 0.0;       // |Phi - u_Nr| for it (Phi^S of EA's gains)
+    double max_heading_rad = 0.0; // largest |theta| the generator gave
+};
+
+double wrapped(double a)
+{
+    return std::remainder(a, 2.0 * M_PI);
+}
+
+// Samples n periods from k0 as the control task does (rebasing the heading
+// each period) and returns the worst errors against the path in double.
+StretchError stretch(nsnt_ref_gen_t *gen, uint32_t k0, uint32_t n)
+{
+    const nsnt_lissajous_t &l = gen->cfg.lissajous;
+    nsnt_outer_loop_cfg_t outer{};
+    outer.law = NSNT_LAW_SAMSON;
+    outer.samson.k0_pm2 = 90.0f;
+    outer.samson.xi = 1.0f;
+    StretchError e;
+    for (uint32_t k = k0; k < k0 + n; ++k) {
+        (void)nsnt_ref_rebase_heading(gen);
+        nsnt_ref_sample_t s;
+        EXPECT_EQ(nsnt_ref_sample_step(gen, k, &s), NSNT_OK);
+        const double t = static_cast<double>(k) / 100.0;
+        const double phx = static_cast<double>(l.wx_radps) * t + static_cast<double>(l.px_rad);
+        const double phy = static_cast<double>(l.wy_radps) * t + static_cast<double>(l.py_rad);
+        const double x = l.cx_m + static_cast<double>(l.ax_m) * std::sin(phx);
+        const double y = l.cy_m + static_cast<double>(l.ay_m) * std::sin(phy);
+        const double theta = std::atan2(static_cast<double>(l.ay_m) * l.wy_radps * std::cos(phy),
+                                        static_cast<double>(l.ax_m) * l.wx_radps * std::cos(phx));
+        e.position_m = std::max(e.position_m, std::hypot(s.pose.x_m - x, s.pose.y_m - y));
+        e.heading_rad = std::max(e.heading_rad, std::fabs(wrapped(s.pose.theta_rad - theta)));
+        e.max_heading_rad = std::max(e.max_heading_rad, std::fabs(static_cast<double>(s.pose.theta_rad)));
+        // The vehicle exactly on the exact reference, its heading continued near the generator's.
+        const nsnt_pose_t q{static_cast<float>(s.pose.theta_rad - wrapped(s.pose.theta_rad - theta)),
+                            static_cast<float>(x), static_cast<float>(y)};
+        const nsnt_guidance_error_t g = nsnt_guidance_error(&s.pose, &q);
+        e.guidance_m = std::max(e.guidance_m, static_cast<double>(std::hypot(g.x_m, g.y_m)));
+        const nsnt_twist_t phi = nsnt_outer_loop(&outer, &s, &q);
+        e.phi_radps = std::max(e.phi_radps, static_cast<double>(std::fabs(phi.omega_radps - s.u.omega_radps)));
+    }
+    return e;
+}
+
+} // namespace
+
+TEST(Reference, ALongRunKeepsThePrecisionOfItsFirstMinutes)
+{
+    // A circle of 0.5 m at 0.5 rad/s, forward: 2,400 turns in 30,000 s.
+    const nsnt_ref_cfg_t c = lissajous(0.5f, 0.5f, 0.5f, 0.5f, 1.5707964f, 0.0f, NSNT_DIR_FORWARD);
+    nsnt_ref_gen_t gen;
+    ASSERT_EQ(nsnt_ref_init(&gen, &c), NSNT_OK);
+    EXPECT_EQ(nsnt_ref_sample_step(&gen, 0u, nullptr), NSNT_ERR_RATE) << "needs the rate";
+    ASSERT_EQ(nsnt_ref_set_rate(&gen, 100.0f), NSNT_OK);
+    const StretchError early = stretch(&gen, 20000u, 2000u);  // 200 s on
+    const StretchError late = stretch(&gen, 3000000u, 2000u); // 30,000 s on (3e6 periods)
+    std::printf("[ figures ] 200 s: position %.2e m, heading %.2e rad, e_N %.2e m, Phi %.2e rad/s; "
+                "30,000 s: %.2e m, %.2e rad, %.2e m, %.2e rad/s\n",
+                early.position_m, early.heading_rad, early.guidance_m, early.phi_radps, late.position_m,
+                late.heading_rad, late.guidance_m, late.phi_radps);
+    // Within a factor of 3 of the first minutes (a floor of one float
+    // resolution at the circle's 0.5 m and at the heading window's 100 rad).
+    EXPECT_LE(late.position_m, 3.0 * std::max(early.position_m, 6e-8));
+    EXPECT_LE(late.heading_rad, 3.0 * std::max(early.heading_rad, 8e-6));
+    EXPECT_LE(late.guidance_m, 3.0 * std::max(early.guidance_m, 6e-8));
+    EXPECT_LE(late.phi_radps, 3.0 * std::max(early.phi_radps, 1e-4));
+    EXPECT_LE(late.max_heading_rad, NSNT_REF_HEADING_WINDOW_RAD + 2.0 * M_PI) << "the heading float stays bounded";
+    // The float time the task used to pass has lost this precision by then:
+    // 30,000 s has a float resolution of 2 ms, 1 mm along this circle.
+    nsnt_ref_gen_t by_time;
+    ASSERT_EQ(nsnt_ref_init(&by_time, &c), NSNT_OK);
+    nsnt_ref_sample_t s;
+    double worst_m = 0.0;
+    for (uint32_t k = 3000000u; k < 3002000u; ++k) {
+        ASSERT_EQ(nsnt_ref_sample(&by_time, static_cast<float>(k) * 0.01f, &s), NSNT_OK);
+        const double ph = 0.5 * (static_cast<double>(k) / 100.0);
+        worst_m = std::max(worst_m, std::hypot(s.pose.x_m - 0.1 - 0.5 * std::sin(ph + 1.5707964),
+                                               s.pose.y_m + 0.2 - 0.5 * std::sin(ph)));
+    }
+    EXPECT_GT(worst_m, 10.0 * late.position_m) << "the case the step-based phase exists for";
+}

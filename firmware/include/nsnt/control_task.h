@@ -100,6 +100,8 @@ typedef struct {
     uint32_t period_us;      /* 1 / rate in HAL clock ticks [us], for the clock check */
     uint32_t last_clock_us;  /* HAL clock at the previous step */
     int16_t has_clock;       /* 1 once a step has read the clock */
+    int32_t heading_turns;   /* whole turns taken off the reference heading (nsnt_ref_rebase_heading)
+                                 since init or the start: the HAL's pose is moved by as many */
 } nsnt_control_task_t;
 
 /* The clock check, while the task relies on the HAL clock (with its

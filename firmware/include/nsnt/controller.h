@@ -60,6 +60,12 @@ void nsnt_controller_command_zero(nsnt_telemetry_t *tm);
 nsnt_status_t nsnt_controller_compute(const nsnt_controller_cfg_t *cfg, nsnt_ref_gen_t *gen, float t_s,
                                       const nsnt_controller_input_t *in, nsnt_telemetry_t *tm);
 
+/* nsnt_controller_compute at period step, t = step / rate: the reference
+ * from nsnt_ref_sample_step (gen needs nsnt_ref_set_rate), whose phase keeps
+ * its precision over any run time. What the control task calls. */
+nsnt_status_t nsnt_controller_compute_step(const nsnt_controller_cfg_t *cfg, nsnt_ref_gen_t *gen, uint32_t step,
+                                           const nsnt_controller_input_t *in, nsnt_telemetry_t *tm);
+
 #ifdef __cplusplus
 }
 #endif

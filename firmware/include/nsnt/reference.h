@@ -57,12 +57,26 @@ typedef struct {
     float ddx_mps2, ddy_mps2;
 } nsnt_path_point_t;
 
+/* Beyond this |theta_Nr| [rad] (16 turns) nsnt_ref_rebase_heading() takes
+ * whole turns off the continued heading, so that its float keeps a
+ * resolution of 8e-6 rad however long the run. */
+#define NSNT_REF_HEADING_WINDOW_RAD 100.0f
+
 /* A reference generator: the configuration plus the last heading, so that
- * theta_Nr stays continuous over any number of revolutions. */
+ * theta_Nr stays continuous over any number of revolutions, and, once a
+ * rate is set, the Lissajous phases per control period as fixed-point
+ * fractions of a turn (2^64 to the turn): the phase at period k is then
+ * step_turns * k modulo one turn, exact in integers, so its precision does
+ * not decay with run time as w * t in float does (t = 30,000 s has a float
+ * resolution of 2 ms). */
 typedef struct {
     nsnt_ref_cfg_t cfg;
-    float theta_last_rad; /* heading of the previous sample [rad] */
-    int16_t has_last;     /* 0 until the first sample */
+    float theta_last_rad;  /* heading of the previous sample [rad] */
+    int16_t has_last;      /* 0 until the first sample */
+    int16_t has_rate;      /* 1 after nsnt_ref_set_rate */
+    float dt_s;            /* 1 / rate [s] (the line's time) */
+    uint64_t step_turns_x; /* wx / rate in turns, times 2^64, modulo 2^64 */
+    uint64_t step_turns_y; /* wy / rate likewise */
 } nsnt_ref_gen_t;
 
 /* Returns NSNT_ERR_NONFINITE for a parameter that is not finite,
@@ -78,6 +92,23 @@ nsnt_path_point_t nsnt_ref_path(const nsnt_ref_cfg_t *cfg, float t_s);
 
 /* Initialises gen from cfg; returns the status of nsnt_ref_check(). */
 nsnt_status_t nsnt_ref_init(nsnt_ref_gen_t *gen, const nsnt_ref_cfg_t *cfg);
+
+/* Sets the control rate for nsnt_ref_sample_step (after nsnt_ref_init).
+ * Returns NSNT_ERR_RATE unless rate_hz is finite and > 0. */
+nsnt_status_t nsnt_ref_set_rate(nsnt_ref_gen_t *gen, float rate_hz);
+
+/* nsnt_ref_sample at t = step / rate, the Lissajous phases taken from the
+ * fixed-point turns of nsnt_ref_set_rate (needs it: NSNT_ERR_RATE without).
+ * The same continuity of the heading and the same C2 check. */
+nsnt_status_t nsnt_ref_sample_step(nsnt_ref_gen_t *gen, uint32_t step, nsnt_ref_sample_t *out);
+
+/* Takes whole turns off the continued heading of the last sample when it
+ * lies beyond NSNT_REF_HEADING_WINDOW_RAD, so that the next samples
+ * continue from within one turn of zero. Returns the turns taken off (0
+ * mostly): the caller moves every heading compared with the reference (the
+ * estimate, the HAL's pose) by as many turns, which changes no physical
+ * pose and no heading error. */
+int32_t nsnt_ref_rebase_heading(nsnt_ref_gen_t *gen);
 
 /* Writes the reference at t_s to out and returns NSNT_OK, or returns
  * NSNT_ERR_REF_SPEED_ZERO (C2) when |p'(t)| < NSNT_REF_MIN_SPEED_MPS, leaving
