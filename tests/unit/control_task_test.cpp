@@ -10,6 +10,7 @@ extern "C" {
 #include "nsnt/control_task.h"
 #include "nsnt/fast_loop.h"
 #include "nsnt/hal_host.h"
+#include "nsnt/mathf.h"
 #include "nsnt_ea_scenario.h"
 }
 
@@ -222,12 +223,16 @@ protected:
 
     // Steps one period at k; a camera pose near the reference start is queued
     // when camera is true. Returns the status and the wheel command magnitude.
-    nsnt_status_t period(uint32_t k, bool camera, float *wheel_abs)
+    nsnt_status_t period(uint32_t k, bool camera, float *wheel_abs) { return period_at(k * 10000u, camera, wheel_abs); }
+
+    // Steps one period with the HAL clock at t_us; a camera pose stamped t_us
+    // is queued when camera is true. Returns the status.
+    nsnt_status_t period_at(uint32_t t_us, bool camera, float *wheel_abs)
     {
-        nsnt_hal_host_set_time_us(k * 10000u);
+        nsnt_hal_host_set_time_us(t_us);
         if (camera) {
             const nsnt_pose_t z{-2.297f, 0.0f, 0.0f};
-            nsnt_hal_host_push_camera_pose(&z, k * 10000u);
+            nsnt_hal_host_push_camera_pose(&z, t_us);
         }
         const nsnt_status_t s = nsnt_control_task_step(&task_);
         float r, l;
@@ -367,22 +372,6 @@ namespace {
 // NSNT_FAULT_CLOCK_STEP.
 class ControlTaskClock : public ControlTaskEstimator {
 protected:
-    // Steps one period with the HAL clock at t_us; a camera pose stamped t_us
-    // is queued when camera is true. Returns the status.
-    nsnt_status_t period_at(uint32_t t_us, bool camera, float *wheel_abs)
-    {
-        nsnt_hal_host_set_time_us(t_us);
-        if (camera) {
-            const nsnt_pose_t z{-2.297f, 0.0f, 0.0f};
-            nsnt_hal_host_push_camera_pose(&z, t_us);
-        }
-        const nsnt_status_t s = nsnt_control_task_step(&task_);
-        float r, l;
-        nsnt_hal_host_wheel_command(&r, &l);
-        *wheel_abs = std::fabs(r) + std::fabs(l);
-        return s;
-    }
-
     // Drives 100 periods from t0_us with the camera at 25 Hz; returns the clock of the last.
     uint32_t drive_from(uint32_t t0_us)
     {
@@ -570,6 +559,32 @@ TEST_F(ControlTask, AJointAtItsLimitIsAFaultWhoseCommandTheFastLoopRamps)
     EXPECT_EQ(nsnt_control_task_step(&task_), NSNT_ERR_JOINT_LIMIT);
     feed(beyond, q);
     EXPECT_EQ(nsnt_control_task_step(&task_), NSNT_OK) << "the core does not latch; the fast loop does";
+}
+
+} // namespace
+
+namespace {
+
+TEST_F(ControlTask, AHeadingBeyondTheWindowIsRebasedWithTheHalsPose)
+{
+    const nsnt_controller_cfg_t c = ea_cfg();
+    ASSERT_EQ(nsnt_control_task_init(&task_, &c).status, NSNT_OK);
+    const float beta[3] = {0.0f, 0.0f, 0.0f};
+    nsnt_pose_t q{0.0f, 0.0f, 0.0f};
+    feed(beta, q);
+    ASSERT_EQ(nsnt_control_task_step(&task_), NSNT_OK);
+    const float theta_r = task_.telemetry.ref.pose.theta_rad;
+    // As if the run had gone 20 turns round: the reference's continued
+    // heading and the HAL's pose both 40 pi further.
+    const float turns_rad = 20.0f * NSNT_TWO_PI_F;
+    task_.ref_gen.theta_last_rad += turns_rad;
+    q.theta_rad = theta_r + turns_rad;
+    feed(beta, q);
+    ASSERT_EQ(nsnt_control_task_step(&task_), NSNT_OK);
+    EXPECT_EQ(task_.heading_turns, 20);
+    EXPECT_LT(std::fabs(task_.telemetry.ref.pose.theta_rad), 4.0f) << "back within a turn of zero";
+    EXPECT_LT(std::fabs(task_.telemetry.e_N.theta_rad), 0.01f) << "the HAL's pose moved alike: no 2 pi error";
+    EXPECT_NEAR(task_.telemetry.q_N.theta_rad, theta_r, 1e-4f);
 }
 
 } // namespace
