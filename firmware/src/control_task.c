@@ -51,7 +51,12 @@ nsnt_check_t nsnt_control_task_use_estimator(nsnt_control_task_t *task, const ns
     if (cfg->chain.n_trailers != task->cfg.model.n_trailers) {
         return nsnt_check_make(NSNT_ERR_N_RANGE, 0u, check.warnings);
     }
-    nsnt_estimator_init(&task->estimator, cfg, nsnt_hal_time_us());
+    {
+        /* Each step counts at least one period of silence, whatever the clock says. */
+        nsnt_estimator_cfg_t own = *cfg;
+        own.period_us = task->period_us;
+        nsnt_estimator_init(&task->estimator, &own, nsnt_hal_time_us());
+    }
     task->stop_ramp_s = stop_ramp_s;
     task->use_estimator = 1;
     return check;
@@ -103,6 +108,13 @@ static nsnt_status_t estimate_pose(nsnt_control_task_t *task, uint32_t now_us, c
     task->telemetry.camera_accepted = est->accepted;
     task->telemetry.camera_rejected = est->rejected;
     *q_N = nsnt_estimator_pose(est);
+    if (status != NSNT_OK && nsnt_estimator_has_fix(est) && nsnt_estimator_silent(est, now_us) && !task->stopping) {
+        /* A sensor fault zeroes this period, but must not hide the camera's
+         * silence: the stop starts at the timeout, so that the ramp has run
+         * on when the readings come back, not begun at the full command. */
+        task->stopping = 1;
+        task->stop_step = task->step;
+    }
     if (status != NSNT_OK) {
         /* NSNT_ERR_SENSOR: without odometry the estimate freezes while the
          * vehicle moves; the caller treats it like a missing reading (zero

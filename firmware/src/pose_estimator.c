@@ -94,9 +94,11 @@ nsnt_status_t nsnt_estimator_predict(nsnt_estimator_t *est, uint32_t t_us, nsnt_
     for (i = 0u; i < est->cfg.chain.n_trailers; ++i) {
         finite = (int16_t)(finite && nsnt_isfinite(beta_rad[i]));
     }
-    if (dt_us > 0) {
-        est->quiet_us = add_saturated(est->quiet_us, (uint32_t)dt_us);
-    }
+    /* The silence grows by the clock's advance, and by at least one
+     * control period per prediction (one per task step): a clock that
+     * stands, runs slow or steps back cannot hold the silence stop off. */
+    est->quiet_us =
+        add_saturated(est->quiet_us, (dt_us > (int32_t)est->cfg.period_us) ? (uint32_t)dt_us : est->cfg.period_us);
     if (!finite || dt_s < 0.0f) {
         push(est, t_us, next);
         return NSNT_ERR_SENSOR;
@@ -173,6 +175,15 @@ nsnt_fuse_result_t nsnt_estimator_fuse(nsnt_estimator_t *est, const nsnt_pose_t 
         return NSNT_FUSE_FROM_FUTURE;
     }
     if (!est->has_fix) {
+        /* A first fix older than the silence timeout says nothing about the
+         * camera being live now: started from it, the estimate would be
+         * silent at once and the task would ramp down from the full command
+         * on a stale pose. Wait for a fresh one. */
+        const int32_t first_age_us = nsnt_clock_elapsed(newest->t_us, capture_us);
+        if (1.0e-6f * (float)first_age_us > est->cfg.silence_timeout_s) {
+            ++est->rejected;
+            return NSNT_FUSE_TOO_OLD;
+        }
         start_from(est, z, capture_us);
         return NSNT_FUSE_FIRST_FIX;
     }

@@ -64,7 +64,7 @@ constexpr std::uint64_t kSeed = 0x6e736e74u;
 // the campaign steps back by at most 200 ms and excuses the silence
 // invariant for S (plus the timeout and ramp) after each step back; set true
 // once it does, which adds steps back by 5 s and 2^31 - 1 us and drops the excuse.
-constexpr bool kClockStepsDetected = false;
+constexpr bool kClockStepsDetected = true;
 
 // The firmware's silence check (nsnt_estimator_silent) takes the time since
 // the last fix as a signed 32-bit difference: past 2^31 us (35.8 min) it is
@@ -73,7 +73,7 @@ constexpr bool kClockStepsDetected = false;
 // FaultCampaignFinding.ReArmAfterLongSilenceIsRefused below. Until fixed,
 // the campaign holds back the clock's step forward by 2^31 - 1 us that gets
 // there at once; set true once fixed.
-constexpr bool kSilenceWrapFixed = false;
+constexpr bool kSilenceWrapFixed = true;
 
 // The task checks the camera's silence only in a period without a sensor
 // fault (estimate_pose returns NSNT_ERR_SENSOR first). After a run of sensor
@@ -82,7 +82,7 @@ constexpr bool kSilenceWrapFixed = false;
 // again for the ramp's length. Reproduced, skipped, by
 // FaultCampaignFinding.SilenceNotHiddenBySensorFaults below. Until fixed, the
 // campaign lets the ramp begin after the last sensor fault; set true once fixed.
-constexpr bool kSilenceCheckedInSensorFaults = false;
+constexpr bool kSilenceCheckedInSensorFaults = true;
 
 // The estimator takes any frame not from its future as its first fix, however
 // old (start_from): a first fix older than the silence timeout makes the task
@@ -90,7 +90,7 @@ constexpr bool kSilenceCheckedInSensorFaults = false;
 // stood, drives for the ramp's length on a stale pose. Reproduced, skipped, by
 // FaultCampaignFinding.StaleFirstFixDoesNotDrive below. Until fixed, the
 // campaign lets the ramp begin at the first fix; set true once fixed.
-constexpr bool kFirstFixAgeChecked = false;
+constexpr bool kFirstFixAgeChecked = true;
 
 // Core faults on which the task commands zero for the period.
 constexpr std::uint16_t kZeroPeriodFaults =
@@ -649,9 +649,6 @@ protected:
 };
 
 TEST_F(FaultCampaignFinding, ReArmAfterLongSilenceIsRefused) {
-    GTEST_SKIP() << "reason: nsnt_estimator_silent takes the time since the last fix as a signed 32-bit "
-                    "difference; after 2^31 us (35.8 min) of silence it is negative, the camera counts as live "
-                    "and nsnt_control_task_rearm clears the stop: the task drives on odometry alone";
     ASSERT_GT(live(1.0), 0.0f);
     for (long k = 0; k < 215000; ++k) { // 2150 s without a frame
         (void)period(true, -1);
@@ -662,9 +659,6 @@ TEST_F(FaultCampaignFinding, ReArmAfterLongSilenceIsRefused) {
 }
 
 TEST_F(FaultCampaignFinding, SilenceNotHiddenBySensorFaults) {
-    GTEST_SKIP() << "reason: estimate_pose returns NSNT_ERR_SENSOR before it checks the camera's silence; "
-                    "after sensor faults for longer than the timeout with the camera silent, the first good "
-                    "period starts the stop ramp at factor 1 and the standing vehicle drives again";
     ASSERT_GT(live(1.0), 0.0f);
     for (int k = 0; k < 100; ++k) { // 1 s: joints invalid, no frame (timeout 0.3 s, ramp 0.2 s)
         EXPECT_LT(period(false, -1), 1e-6f);
@@ -673,9 +667,6 @@ TEST_F(FaultCampaignFinding, SilenceNotHiddenBySensorFaults) {
 }
 
 TEST_F(FaultCampaignFinding, StaleFirstFixDoesNotDrive) {
-    GTEST_SKIP() << "reason: the estimator takes a first fix of any age (start_from); one older than the "
-                    "silence timeout makes the task start its stop ramp at factor 1 in the same period: the "
-                    "vehicle, standing until then, drives for the ramp on a stale pose";
     for (int k = 0; k < 200; ++k) {
         ASSERT_LT(period(true, -1), 1e-6f);
     }

@@ -51,11 +51,12 @@ const Expectation kExpectations[] = {
     {"camera_silent.yaml", true, 5.0, NSNT_FAULT_CAMERA_SILENT, 0, 6.5},
     // 0.82 s, 1.81 s: heartbeats refused until heartbeat_timeout (0.3 s) runs out; the 1 s ramp.
     {"can_corruption.yaml", true, 1.5, 0, NSNT_TARGET_FAULT_LINK_LOST, 3.0},
-    // Not detected: the camera's frames look 200 ms older and are still fused.
-    {"clock_step.yaml", false, 0.0, 0, 0, -1.0},
-    // 0 s, 6.09 s: the estimator's prediction refuses a step back in time (SENSOR) and the
-    // camera's frames lie in its future: silence after 5 s, the 1 s ramp.
-    {"clock_step_back.yaml", true, 2 * kPeriodS, NSNT_FAULT_SENSOR | NSNT_FAULT_CAMERA_SILENT, 0, 6.6},
+    // 0 s, 1.0 s: the task sees the HAL clock jump 200 ms within one period (CLOCK_STEP):
+    // a controlled stop, the 1 s ramp.
+    {"clock_step.yaml", true, kPeriodS, NSNT_FAULT_CLOCK_STEP, 0, 1.5},
+    // 0 s, 1.0 s: the same for a step back; the estimate is re-stamped, and the camera's
+    // frames, stamped before the step, fall silent behind the stop.
+    {"clock_step_back.yaml", true, kPeriodS, NSNT_FAULT_CLOCK_STEP, 0, 1.5},
     // 0 s, 0.05 s: every period from then on has NSNT_FAULT_SENSOR and commands zero.
     {"joint_encoder_invalid.yaml", true, kPeriodS, NSNT_FAULT_SENSOR, 0, 0.5},
     // Not detected: a frozen joint angle is a plausible one.

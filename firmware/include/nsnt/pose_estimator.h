@@ -47,6 +47,9 @@ typedef struct {
     float gate_growth_mps;      /* gate widening per second without a fix [m/s] (bound on drift) */
     float silence_timeout_s;    /* no accepted fix for longer than this: camera silent */
     int16_t compensate_latency; /* 1: fuse at the capture time (normal); 0: as if taken now */
+    uint32_t period_us;         /* the least a prediction adds to the silence [us]: the control task
+                                   sets its period (nsnt_control_task_use_estimator); 0: the clock's
+                                   advance alone */
 } nsnt_estimator_cfg_t;
 
 typedef enum {
