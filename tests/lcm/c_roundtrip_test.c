@@ -101,8 +101,9 @@ int main(void) {
     status.stop_factor = 0.5;
     status.e_pos_m = 0.001;
 
-    nsnt_state_t_subscribe(lcm, "NSNT_STATE", on_state, &inbox);
-    nsnt_run_status_t_subscribe(lcm, "NSNT_STATUS", on_status, &inbox);
+    nsnt_state_t_subscription_t *state_sub = nsnt_state_t_subscribe(lcm, "NSNT_STATE", on_state, &inbox);
+    nsnt_run_status_t_subscription_t *status_sub = nsnt_run_status_t_subscribe(lcm, "NSNT_STATUS", on_status, &inbox);
+    check(&inbox, state_sub != NULL && status_sub != NULL, "subscribe");
     check(&inbox, nsnt_state_t_publish(lcm, "NSNT_STATE", &state) == 0, "publish state");
     check(&inbox, nsnt_run_status_t_publish(lcm, "NSNT_STATUS", &status) == 0, "publish status");
     /* memq delivers in this process; the timeout only guards against a hang. */
@@ -110,6 +111,13 @@ int main(void) {
         check(&inbox, lcm_handle_timeout(lcm, 1000) > 0, "a message was handled");
     }
     check(&inbox, inbox.states == 1 && inbox.statuses == 1, "one message of each type");
+    /* lcm_destroy() does not free the typed subscriptions: each is released here. */
+    if (state_sub != NULL) {
+        check(&inbox, nsnt_state_t_unsubscribe(lcm, state_sub) == 0, "unsubscribe state");
+    }
+    if (status_sub != NULL) {
+        check(&inbox, nsnt_run_status_t_unsubscribe(lcm, status_sub) == 0, "unsubscribe status");
+    }
     lcm_destroy(lcm);
     if (inbox.failures == 0) {
         printf("c_roundtrip_test: state_t and run_status_t survived memq:// intact\n");

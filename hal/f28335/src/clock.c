@@ -117,7 +117,7 @@ int16_t nsnt_f28_watchdog_caused_reset(void)
 uint32_t nsnt_f28_watchdog_timeout_us(uint32_t oscclk_hz, uint16_t wdps)
 {
     /* WDPS 0 and 1 divide by 1, k by 2^(k-1); 256 WDCLK counts to overflow. */
-    const uint32_t prescale = (wdps <= 1u) ? 1uL : ((uint32_t)1u << (wdps - 1u));
+    const uint32_t prescale = (wdps <= 1u) ? (uint32_t)1u : ((uint32_t)1u << (wdps - 1u));
     const uint32_t cycles = 512uL * 256uL * prescale; /* OSCCLK cycles, <= 8.4e6 */
     /* oscclk_hz is a whole number of MHz for every crystal the F28335 takes. */
     return cycles / (oscclk_hz / 1000000uL);

@@ -47,9 +47,9 @@ uint16_t nsnt_can_crc8_update(uint16_t crc, const uint16_t *bytes, uint16_t n)
         crc = (uint16_t)((crc ^ bytes[i]) & NSNT_CAN_BYTE_MAX);
         for (b = 0u; b < BYTE_BITS; ++b) {
             if ((crc & 0x80u) != 0u) {
-                crc = (uint16_t)(((crc << 1) ^ CRC8_POLY) & NSNT_CAN_BYTE_MAX);
+                crc = (uint16_t)((((uint32_t)crc << 1) ^ CRC8_POLY) & NSNT_CAN_BYTE_MAX);
             } else {
-                crc = (uint16_t)((crc << 1) & NSNT_CAN_BYTE_MAX);
+                crc = (uint16_t)(((uint32_t)crc << 1) & NSNT_CAN_BYTE_MAX);
             }
         }
     }
@@ -85,7 +85,7 @@ static uint32_t get_bits(const uint16_t data[NSNT_CAN_MAX_DLC], uint16_t start, 
     uint16_t i;
     for (i = 0u; i < length; ++i) {
         uint16_t bit = (uint16_t)(start + i);
-        if (((data[bit / BYTE_BITS] >> (bit % BYTE_BITS)) & 1u) != 0u) {
+        if ((((uint32_t)data[bit / BYTE_BITS] >> (bit % BYTE_BITS)) & 1u) != 0u) {
             v |= (uint32_t)1u << i;
         }
     }
