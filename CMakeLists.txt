@@ -5,6 +5,7 @@ project(nsnt VERSION 0.1.0 LANGUAGES C CXX)
 # the host parts need Eigen and yaml-cpp (scripts/nsnt.sh installs them).
 option(NSNT_BUILD_HOST_SIM "Build the host simulator (nsnt-sim)" ON)
 option(NSNT_BUILD_TESTS "Build the ctest suite" ON)
+# NSNT_SANITIZE (ASan + UBSan) and NSNT_FUZZ (libFuzzer targets): cmake/NsntSanitize.cmake.
 
 set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -18,6 +19,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(NsntWarnings)
+include(NsntSanitize) # sanitizer and fuzzing builds (NSNT_SANITIZE, NSNT_FUZZ)
 include(NsntConfigGen) # firmware configurations generated from scenarios
 include(NsntLcm)   # LCM message types and the venv's liblcm (docs/lcm.md)
 
@@ -46,4 +48,8 @@ endif()
 if(NSNT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(NSNT_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz) # libFuzzer targets and their short ctest runs
 endif()
