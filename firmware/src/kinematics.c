@@ -2,6 +2,7 @@
 #include "nsnt/kinematics.h"
 
 #include <math.h>
+#include <stddef.h>
 
 /* J_i and J_i^-1 share one shape (eq. 3-4): with (a, b) = (L, Lh) it is
  * J_i^-1, with (a, b) = (Lh, L) it is J_i:
@@ -77,7 +78,7 @@ uint16_t nsnt_jackknife_count(uint16_t n_trailers, const nsnt_twist_t *u, uint16
             ++count;
         }
     }
-    if (first_joint != 0) {
+    if (first_joint != NULL) {
         *first_joint = first;
     }
     return count;
