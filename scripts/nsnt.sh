@@ -4,10 +4,17 @@
 #   scripts/nsnt.sh setup   install what is missing (apt packages, Python venv)
 #   scripts/nsnt.sh build   setup + configure and build everything in build/
 #   scripts/nsnt.sh demo    build + SIL run of the paper's experiment EA + figures in out/EA/
-#   scripts/nsnt.sh test    build + the whole ctest suite
+#   scripts/nsnt.sh test    build + the whole ctest suite, then the same suite
+#                           under ASan/UBSan, the fuzz targets, the MISRA check
+#   scripts/nsnt.sh test --plain | --sanitize | --fuzz | --misra
+#                           one part only:
+#     --plain     the ctest suite in build/
+#     --sanitize  the ctest suite built with ASan and UBSan in build-sanitize/
+#     --fuzz      the libFuzzer targets (clang-16) for NSNT_FUZZ_SECONDS each, in build-fuzz/
+#     --misra     cppcheck's MISRA C:2012 addon over firmware/ and hal/ (scripts/misra_check.py)
 #
 # Safe to run again: it installs and rebuilds only what changed. Needs root or
-# sudo for apt-get the first time.
+# sudo for apt-get the first time. NSNT_JOBS sets the build's parallel jobs.
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -18,7 +25,8 @@ JOBS=${NSNT_JOBS:-$(nproc 2>/dev/null || echo 2)}
 # Debian packages the build and the tests need.
 APT_PACKAGES=(cmake ninja-build g++ gcc make pkg-config libeigen3-dev libyaml-cpp-dev
               libgtest-dev libcli11-dev nlohmann-json3-dev python3 python3-venv libglib2.0-0 iproute2
-              gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm clang-format)
+              gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm clang-format
+              clang-16 libclang-rt-16-dev cppcheck)
 
 say() { printf '\033[1m[nsnt]\033[0m %s\n' "$*"; }
 
@@ -59,12 +67,18 @@ cmd_setup() {
   setup_venv
 }
 
+# configure DIR [cmake arguments...]: configures the tree into DIR (its log in DIR/configure.log).
+configure() {
+  local dir=$1; shift
+  mkdir -p "$dir"
+  cmake -S "$ROOT" -B "$dir" -G Ninja -DNSNT_PYTHON="$VENV/bin/python" "$@" > "$dir/configure.log" 2>&1 \
+    || { cat "$dir/configure.log"; exit 1; }
+}
+
 cmd_build() {
   cmd_setup
   say "building in ${BUILD_DIR#$ROOT/}"
-  mkdir -p "$BUILD_DIR"
-  cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DNSNT_PYTHON="$VENV/bin/python" > "$BUILD_DIR/configure.log" 2>&1 \
-    || { cat "$BUILD_DIR/configure.log"; exit 1; }
+  configure "$BUILD_DIR"
   cmake --build "$BUILD_DIR" -j "$JOBS"
 }
 
@@ -77,17 +91,93 @@ cmd_demo() {
   "$VENV/bin/python" "$ROOT/tools/nsnt_plot.py" "$out"
 }
 
-cmd_test() {
+SANITIZE_DIR=$ROOT/build-sanitize
+FUZZ_DIR=$ROOT/build-fuzz
+
+# Prints how long a part of the test command took (bash's SECONDS since $1).
+took() { say "$2 took $(( (SECONDS - $1) / 60 )) min $(( (SECONDS - $1) % 60 )) s"; }
+
+test_plain() {
+  local t0=$SECONDS
   cmd_build
   say "running the test suite"
   ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+  took "$t0" "the test suite (build/)"
+}
+
+# configure_preset NAME: configures the tree as CMakePresets.json's preset NAME.
+configure_preset() {
+  local dir=$1 preset=$2
+  mkdir -p "$dir"
+  (cd "$ROOT" && cmake --preset "$preset") > "$dir/configure.log" 2>&1 || { cat "$dir/configure.log"; exit 1; }
+}
+
+# The whole suite with ASan and UBSan (CMakePresets.json "sanitize", which
+# also sets ASAN_OPTIONS and UBSAN_OPTIONS for ctest). A finding aborts the
+# program (-fno-sanitize-recover=all), so the test that ran it fails; leaks
+# are findings too, in the programs the Python tests start as well (they
+# inherit ASAN_OPTIONS).
+test_sanitize() {
+  local t0=$SECONDS
+  cmd_setup
+  say "building with ASan and UBSan in ${SANITIZE_DIR#$ROOT/}"
+  configure_preset "$SANITIZE_DIR" sanitize
+  (cd "$ROOT" && cmake --build --preset sanitize -j "$JOBS")
+  say "running the test suite under ASan and UBSan"
+  (cd "$ROOT" && ctest --preset sanitize -j "$JOBS")
+  took "$t0" "the sanitizer suite (build-sanitize/)"
+}
+
+# The libFuzzer targets (preset "fuzz"): clang-16 builds the tree with
+# coverage, ASan and UBSan; without clang-16 the fuzz tests report
+# themselves skipped, with the reason.
+test_fuzz() {
+  local t0=$SECONDS
+  cmd_setup
+  if command -v clang-16 >/dev/null && command -v clang++-16 >/dev/null; then
+    say "building the fuzz targets with clang-16 in ${FUZZ_DIR#$ROOT/}"
+    configure_preset "$FUZZ_DIR" fuzz
+    (cd "$ROOT" && cmake --build --preset fuzz -j "$JOBS")
+  else
+    say "clang-16 not found: the fuzz tests report themselves skipped"
+    configure "$FUZZ_DIR" -DNSNT_FUZZ=ON -DNSNT_BUILD_TESTS=OFF -DNSNT_BUILD_HOST_SIM=OFF
+  fi
+  say "running the fuzz targets"
+  ctest --test-dir "$FUZZ_DIR" --output-on-failure -L fuzz
+  took "$t0" "the fuzz targets (build-fuzz/)"
+}
+
+test_misra() {
+  local t0=$SECONDS
+  cmd_setup
+  say "MISRA C:2012 check of firmware/ and hal/ (cppcheck)"
+  local rc=0
+  python3 "$ROOT/scripts/misra_check.py" --self-test || rc=$?
+  [ "$rc" -eq 0 ] && { python3 "$ROOT/scripts/misra_check.py" || rc=$?; }
+  if [ "$rc" -eq 77 ]; then
+    say "MISRA check skipped: cppcheck is not installed"
+  elif [ "$rc" -ne 0 ]; then
+    exit "$rc"
+  fi
+  took "$t0" "the MISRA check"
+}
+
+cmd_test() {
+  case "${1:-}" in
+    "") test_plain; test_sanitize; test_fuzz; test_misra ;;
+    --plain) test_plain ;;
+    --sanitize) test_sanitize ;;
+    --fuzz) test_fuzz ;;
+    --misra) test_misra ;;
+    *) echo "nsnt.sh test: unknown option '$1' (try --help)" >&2; exit 2 ;;
+  esac
 }
 
 case "${1:-}" in
   setup) cmd_setup ;;
   build) cmd_build ;;
   demo) cmd_demo ;;
-  test) cmd_test ;;
-  -h|--help|help|"") sed -n '2,10p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; [ -n "${1:-}" ] ;;
+  test) cmd_test "${2:-}" ;;
+  -h|--help|help|"") sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; [ -n "${1:-}" ] ;;
   *) echo "nsnt.sh: unknown command '$1' (try --help)" >&2; exit 2 ;;
 esac
