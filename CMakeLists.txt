@@ -53,3 +53,4 @@ if(NSNT_FUZZ)
   enable_testing()
   add_subdirectory(tests/fuzz) # libFuzzer targets and their short ctest runs
 endif()
+nsnt_sanitizer_exceptions() # cmake/NsntSanitize.cmake

@@ -22,6 +22,20 @@ if(NSNT_SANITIZE OR NSNT_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# nsnt_sanitizer_exceptions(): called at the end of the top-level
+# CMakeLists.txt, once every target exists. GCC 12 with ASan reports the
+# members of libstdc++'s std::function inside <regex> as maybe uninitialised
+# in tests/f28335/regs_layout_test.cpp, the one source that uses <regex>: the
+# instrumentation misleads the warning's flow analysis. Only that source of
+# the sanitizer build drops the warning; the plain build keeps it as an error.
+function(nsnt_sanitizer_exceptions)
+  if(NSNT_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND TARGET nsnt_f28_regs_layout_test)
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/tests/f28335/regs_layout_test.cpp
+                                DIRECTORY ${PROJECT_SOURCE_DIR}/tests/f28335
+                                PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+  endif()
+endfunction()
+
 # NSNT_FUZZ_SKIP_REASON: empty when the fuzz targets can be built, else why not.
 set(NSNT_FUZZ_SKIP_REASON "")
 if(NSNT_FUZZ)

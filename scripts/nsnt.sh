@@ -128,6 +128,18 @@ test_sanitize() {
   took "$t0" "the sanitizer suite (build-sanitize/)"
 }
 
+# fuzz_summary LOG: prints the executions of each fuzz test in ctest's log
+# (libFuzzer's final statistics; a forked run's last status line instead).
+fuzz_summary() {
+  [ -f "$1" ] || return 0
+  awk '/[0-9]+\/[0-9]+ Testing: fuzz\./ { name = $3; last = "" }
+       /^#[0-9]+: cov:/ { last = $0 }
+       /stat::number_of_executed_units:/ { print "  " name ": " $2 " executions"; name = "" }
+       /^Test (Passed|Failed)/ && name != "" && last != "" {
+         split(last, f, ":"); sub("#", "", f[1]); t = last; sub(/.*oom\/timeout\/crash: /, "", t); sub(/ .*/, "", t)
+         print "  " name ": " f[1] " executions (oom/timeout/crash " t ")"; name = "" }' "$1"
+}
+
 # The libFuzzer targets (preset "fuzz"): clang-16 builds the tree with
 # coverage, ASan and UBSan; without clang-16 the fuzz tests report
 # themselves skipped, with the reason.
@@ -143,8 +155,11 @@ test_fuzz() {
     configure "$FUZZ_DIR" -DNSNT_FUZZ=ON -DNSNT_BUILD_TESTS=OFF -DNSNT_BUILD_HOST_SIM=OFF
   fi
   say "running the fuzz targets"
-  ctest --test-dir "$FUZZ_DIR" --output-on-failure -L fuzz
+  local rc=0
+  ctest --test-dir "$FUZZ_DIR" --output-on-failure -L fuzz || rc=$?
+  fuzz_summary "$FUZZ_DIR/Testing/Temporary/LastTest.log"
   took "$t0" "the fuzz targets (build-fuzz/)"
+  return "$rc"
 }
 
 test_misra() {
