@@ -23,27 +23,21 @@ if(NSNT_SANITIZE OR NSNT_FUZZ)
 endif()
 
 # nsnt_sanitizer_exceptions(): called at the end of the top-level
-# CMakeLists.txt, once every target exists. GCC 12 with ASan reports the
-# members of libstdc++'s std::function inside <regex> as maybe uninitialised
-# in tests/f28335/regs_layout_test.cpp, the one source that uses <regex>: the
-# instrumentation misleads the warning's flow analysis. Only that source of
-# the sanitizer build drops the warning; the plain build keeps it as an error.
+# CMakeLists.txt, once every directory is known. GCC 12 with ASan reports the
+# members of libstdc++'s std::function inside <regex> as maybe uninitialised:
+# the instrumentation misleads the warning's flow analysis. Only the test
+# sources that include <regex> drop the warning, and only in the sanitizer
+# build; the plain build keeps it as an error.
 function(nsnt_sanitizer_exceptions)
-  if(NSNT_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND TARGET nsnt_f28_regs_layout_test)
-    set_source_files_properties(${PROJECT_SOURCE_DIR}/tests/f28335/regs_layout_test.cpp
-                                DIRECTORY ${PROJECT_SOURCE_DIR}/tests/f28335
-                                PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+  if(NOT NSNT_SANITIZE OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR NOT NSNT_BUILD_TESTS)
+    return()
   endif()
+  file(GLOB_RECURSE sources ${PROJECT_SOURCE_DIR}/tests/*.cpp)
+  foreach(source IN LISTS sources)
+    file(STRINGS ${source} regex_include REGEX "^#include <regex>")
+    if(regex_include)
+      get_filename_component(dir ${source} DIRECTORY)
+      set_source_files_properties(${source} DIRECTORY ${dir} PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+    endif()
+  endforeach()
 endfunction()
-
-# NSNT_FUZZ_SKIP_REASON: empty when the fuzz targets can be built, else why not.
-set(NSNT_FUZZ_SKIP_REASON "")
-if(NSNT_FUZZ)
-  if(NOT CMAKE_C_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    string(CONCAT NSNT_FUZZ_SKIP_REASON
-           "libFuzzer needs clang, this build uses ${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION} "
-           "(install clang-16 and libclang-rt-16-dev: scripts/nsnt.sh setup)")
-  else()
-    add_compile_options(-fsanitize=fuzzer-no-link)
-  endif()
-endif()
