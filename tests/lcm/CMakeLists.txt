@@ -22,9 +22,9 @@ add_executable(lcm_roundtrip_test message_roundtrip_test.cpp)
 target_link_libraries(lcm_roundtrip_test PRIVATE nsnt_lcmtypes_cpp GTest::gtest_main)
 nsnt_host_warnings(lcm_roundtrip_test)
 if(NSNT_SANITIZE)
-  # Under ASan this test reads address 0 inside LCM's handler call
-  # (lcm-cpp-impl.hpp:80, LCMMHSubscription::cb_func) in
-  # LcmRoundTrip.StateWithEveryTrailerCount, not yet explained; the plain
+  # Under ASan every LcmRoundTrip case reads address 0 inside LCM's handler
+  # call of a typed subscription (lcm-cpp-impl.hpp:80, LCMMHSubscription::cb_func,
+  # called from the venv's uninstrumented liblcm), not yet explained; the plain
   # build runs it. Skipped here with that reason until it is.
   add_test(NAME lcm.roundtrip_cpp
            COMMAND sh -c "echo 'SKIPPED: open sanitizer finding: a null read in LCM cb_func (lcm-cpp-impl.hpp:80) under ASan'; exit 77")
