@@ -41,3 +41,15 @@ function(nsnt_sanitizer_exceptions)
     endif()
   endforeach()
 endfunction()
+
+# NSNT_FUZZ_SKIP_REASON: empty when the fuzz targets can be built, else why not.
+set(NSNT_FUZZ_SKIP_REASON "")
+if(NSNT_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    string(CONCAT NSNT_FUZZ_SKIP_REASON
+           "libFuzzer needs clang, this build uses ${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION} "
+           "(install clang-16 and libclang-rt-16-dev: scripts/nsnt.sh setup)")
+  else()
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
+endif()
