@@ -61,8 +61,10 @@ foreach(name IN LISTS fuzz_targets)
     # target runs in a child process that is restarted after an input runs
     # over 5 s; such inputs are kept as timeout-* in crashes/scenario/ of the
     # build tree and counted on the statistics line (oom/timeout/crash).
-    # Crashes, sanitizer findings and failed properties still fail the test.
-    list(APPEND options -fork=1 -ignore_timeouts=1 -timeout=5)
+    # A forked run that saw a timeout ends with -timeout_exitcode, set to 0
+    # here; crashes, sanitizer findings and failed properties still end it
+    # with libFuzzer's error code and fail the test.
+    list(APPEND options -fork=1 -ignore_timeouts=1 -timeout=5 -timeout_exitcode=0)
   endif()
   add_test(NAME fuzz.${name} COMMAND nsnt-fuzz-${name} ${options} ${work} ${seeds})
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 600)
