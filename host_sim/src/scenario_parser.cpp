@@ -26,6 +26,7 @@ extern "C" {
 #include <cstdio>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace nsnt::sim {
@@ -569,12 +570,45 @@ int second_document_line(const std::string &text, const YAML::Node &first, const
     return marker_line > 0 ? marker_line : std::max(node_line, 0);
 }
 
+// Returns the 1-based line of a document that begins with ',' (after blank
+// lines, comments, directives and its "---"), else 0. yaml-cpp 0.7's
+// LoadAll never returns on such text (Load does): it must not get it.
+int leading_comma_line(const std::string &text) {
+    int line = 1;
+    bool document_start = true;
+    std::size_t at = 0;
+    while (at < text.size()) {
+        const std::size_t end = std::min(text.find('\n', at), text.size());
+        std::string_view l(text.data() + at, end - at);
+        if (l.substr(0, 3) == "---" && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r')) {
+            document_start = true;
+            l.remove_prefix(3);
+        }
+        const std::size_t first = l.find_first_not_of(" \t\r");
+        if (document_start && first != std::string_view::npos && l[first] != '#' && l[first] != '%') {
+            if (l[first] == ',') {
+                return line;
+            }
+            document_start = false;
+        }
+        at = end + 1;
+        ++line;
+    }
+    return 0;
+}
+
 } // namespace
 
 ParseResult parse_scenario(const std::string &yaml_text, const std::string &file, const ParseOptions &options) {
     ParseResult result;
     try {
         std::vector<YAML::Node> documents;
+        if (const int comma_line = leading_comma_line(yaml_text); comma_line > 0) {
+            result.error = ScenarioError{file, comma_line, "",
+                                         "YAML syntax error: a document cannot begin with ',' (a flow entry "
+                                         "outside a flow collection)"};
+            return result;
+        }
         try {
             documents = YAML::LoadAll(yaml_text);
         } catch (const YAML::ParserException &e) {

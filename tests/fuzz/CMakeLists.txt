@@ -55,15 +55,15 @@ foreach(name IN LISTS fuzz_targets)
   # -max_len: the longest seed (EC.yaml, 4 kB) and room to grow.
   set(options -max_total_time=${NSNT_FUZZ_SECONDS} -max_len=8192 -print_final_stats=1 -artifact_prefix=${crashes}/)
   if(name STREQUAL "scenario")
-    # yaml-cpp 0.7's YAML::LoadAll never returns on some text (a file that is
-    # the one character ",": tests/fuzz/crashes/open/scenario/, see
-    # tests/fuzz/crashes/README.md). Until the parser guards against it, the
-    # target runs in a child process that is restarted after an input runs
-    # over 5 s; such inputs are kept as timeout-* in crashes/scenario/ of the
-    # build tree and counted on the statistics line (oom/timeout/crash).
-    # A forked run that saw a timeout ends with -timeout_exitcode, set to 0
-    # here; crashes, sanitizer findings and failed properties still end it
-    # with libFuzzer's error code and fail the test.
+    # yaml-cpp 0.7's YAML::LoadAll never returns on some text. The parser
+    # refuses the one form found (a document beginning with ',':
+    # tests/fuzz/crashes/scenario/); against forms not found yet the target
+    # runs in a child process restarted after an input runs over 5 s, kept as
+    # timeout-* in crashes/scenario/ of the build tree and counted on the
+    # statistics line (oom/timeout/crash). A forked run that saw a timeout
+    # ends with -timeout_exitcode, set to 0 here; crashes, sanitizer findings
+    # and failed properties still end it with libFuzzer's error code and fail
+    # the test.
     list(APPEND options -fork=1 -ignore_timeouts=1 -timeout=5 -timeout_exitcode=0)
   endif()
   add_test(NAME fuzz.${name} COMMAND nsnt-fuzz-${name} ${options} ${work} ${seeds})
@@ -79,7 +79,7 @@ foreach(dir IN LISTS crash_dirs)
   if(IS_DIRECTORY ${dir} AND TARGET nsnt-fuzz-${name} AND NOT name STREQUAL "open")
     file(GLOB inputs ${dir}/*)
     if(inputs)
-      add_test(NAME fuzz.crashes.${name} COMMAND nsnt-fuzz-${name} -runs=1 ${inputs})
+      add_test(NAME fuzz.crashes.${name} COMMAND nsnt-fuzz-${name} -runs=1 -timeout=5 ${inputs})
       set_tests_properties(fuzz.crashes.${name} PROPERTIES LABELS fuzz)
     endif()
   endif()

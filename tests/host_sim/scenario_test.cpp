@@ -162,6 +162,21 @@ TEST(Kanayama, TakesOnlyItsOwnGains) {
         << b.error.str();
 }
 
+TEST(YamlText, ADocumentBeginningWithACommaIsRefusedNotHungOn) {
+    // yaml-cpp 0.7's LoadAll never returns on these (found by fuzz.scenario).
+    for (const auto &[text, line] : std::vector<std::pair<std::string, int>>{
+             {",", 1}, {"  ,", 1}, {"# note\n\n, a", 3}, {valid_text() + "---\n,\n", 0}, {"--- ,", 1}}) {
+        const auto r = parse_scenario(text, "mem.yaml");
+        ASSERT_FALSE(r.ok()) << text;
+        EXPECT_NE(r.error.str().find("cannot begin with ','"), std::string::npos) << r.error.str();
+        if (line > 0) {
+            EXPECT_EQ(r.error.line, line) << text;
+        }
+    }
+    // A comma inside a document is the parser's business, as before.
+    EXPECT_TRUE(parse_scenario(valid_text() + "# a, b\n", "mem.yaml").ok());
+}
+
 TEST(LineReference, DefaultsAndDirection) {
     std::string text = valid_text();
     text.replace(text.find("reference:"), std::string::npos,
