@@ -554,45 +554,40 @@ Scenario read_scenario(const YAML::Node &root, const std::string &file, const Pa
     return s;
 }
 
-// Returns the 1-based line where the second document starts: the last "---"
-// after the first document's node and at or before the second's (an empty
-// document's node is marked at the next token, or past the end), else that node's.
-int second_document_line(const std::string &text, const YAML::Node &first, const YAML::Node &second) {
-    const int first_line = detail::line_of(first), node_line = detail::line_of(second);
-    int line = 1, marker_line = 0;
-    for (std::size_t at = 0; at < text.size() && (node_line <= 0 || line <= node_line); ++line) {
-        if (line > first_line && text.compare(at, 3, "---") == 0) {
-            marker_line = line;
-        }
-        const std::size_t end = text.find('\n', at);
-        at = end == std::string::npos ? text.size() : end + 1;
-    }
-    return marker_line > 0 ? marker_line : std::max(node_line, 0);
+// Returns true when line l (no newline) is the document marker m ("---"
+// or "...") at column 0: the marker alone or followed by a blank.
+bool is_marker(std::string_view l, std::string_view m) {
+    return l.substr(0, 3) == m && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
 }
 
-// Returns the 1-based line of a document that begins with ',' (after blank
-// lines, comments, directives and its "---"), else 0. yaml-cpp 0.7's
-// LoadAll never returns on such text (Load does): it must not get it.
-int leading_comma_line(const std::string &text) {
+// Returns the 1-based line where a second YAML document starts, else 0: a
+// "---" after the first document began (its own "---" or its first
+// content), or anything but comments after a "...". YAML forbids both
+// markers at column 0 inside a scalar, so a line scan finds them exactly.
+// This, and not yaml-cpp 0.7's LoadAll, which never returns on some text
+// (tests/fuzz/crashes/scenario/), tells a second document; YAML::Load reads the first.
+int second_document_line(const std::string &text) {
+    bool started = false, ended = false;
     int line = 1;
-    bool document_start = true;
-    std::size_t at = 0;
-    while (at < text.size()) {
+    for (std::size_t at = 0; at < text.size(); ++line) {
         const std::size_t end = std::min(text.find('\n', at), text.size());
-        std::string_view l(text.data() + at, end - at);
-        if (l.substr(0, 3) == "---" && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r')) {
-            document_start = true;
-            l.remove_prefix(3);
-        }
+        const std::string_view l(text.data() + at, end - at);
         const std::size_t first = l.find_first_not_of(" \t\r");
-        if (document_start && first != std::string_view::npos && l[first] != '#' && l[first] != '%') {
-            if (l[first] == ',') {
+        const bool blank = first == std::string_view::npos || l[first] == '#';
+        if (is_marker(l, "---")) {
+            if (started || ended) {
                 return line;
             }
-            document_start = false;
+            started = true;
+        } else if (is_marker(l, "...")) {
+            ended = started;
+        } else if (!blank && !(l[0] == '%' && !started)) {
+            if (ended) {
+                return line;
+            }
+            started = true;
         }
         at = end + 1;
-        ++line;
     }
     return 0;
 }
@@ -602,27 +597,20 @@ int leading_comma_line(const std::string &text) {
 ParseResult parse_scenario(const std::string &yaml_text, const std::string &file, const ParseOptions &options) {
     ParseResult result;
     try {
-        std::vector<YAML::Node> documents;
-        if (const int comma_line = leading_comma_line(yaml_text); comma_line > 0) {
-            result.error = ScenarioError{file, comma_line, "",
-                                         "YAML syntax error: a document cannot begin with ',' (a flow entry "
-                                         "outside a flow collection)"};
+        // YAML::Load would silently drop every document after the first.
+        if (const int second = second_document_line(yaml_text); second > 0) {
+            result.error = ScenarioError{file, second, "", "a second YAML document: a scenario file holds exactly one"};
             return result;
         }
+        YAML::Node document;
         try {
-            documents = YAML::LoadAll(yaml_text);
+            document = YAML::Load(yaml_text);
         } catch (const YAML::ParserException &e) {
             result.error =
                 ScenarioError{file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML syntax error: " + e.msg};
             return result;
         }
-        // YAML::Load would silently drop every document after the first.
-        if (documents.size() > 1) {
-            result.error = ScenarioError{file, second_document_line(yaml_text, documents[0], documents[1]), "",
-                                         "a second YAML document: a scenario file holds exactly one"};
-            return result;
-        }
-        result.scenario = read_scenario(documents.empty() ? YAML::Node() : documents[0], file, options);
+        result.scenario = read_scenario(document, file, options);
     } catch (const ScenarioFailure &f) {
         result.scenario.reset();
         result.error = f.error;

@@ -54,18 +54,9 @@ foreach(name IN LISTS fuzz_targets)
   endif()
   # -max_len: the longest seed (EC.yaml, 4 kB) and room to grow.
   set(options -max_total_time=${NSNT_FUZZ_SECONDS} -max_len=8192 -print_final_stats=1 -artifact_prefix=${crashes}/)
-  if(name STREQUAL "scenario")
-    # yaml-cpp 0.7's YAML::LoadAll never returns on some text. The parser
-    # refuses the one form found (a document beginning with ',':
-    # tests/fuzz/crashes/scenario/); against forms not found yet the target
-    # runs in a child process restarted after an input runs over 5 s, kept as
-    # timeout-* in crashes/scenario/ of the build tree and counted on the
-    # statistics line (oom/timeout/crash). A forked run that saw a timeout
-    # ends with -timeout_exitcode, set to 0 here; crashes, sanitizer findings
-    # and failed properties still end it with libFuzzer's error code and fail
-    # the test.
-    list(APPEND options -fork=1 -ignore_timeouts=1 -timeout=5 -timeout_exitcode=0)
-  endif()
+  # An input that runs over 10 s is a hang (tests/fuzz/crashes/scenario/
+  # holds the ones yaml-cpp's LoadAll had): libFuzzer stops and the test fails.
+  list(APPEND options -timeout=10)
   add_test(NAME fuzz.${name} COMMAND nsnt-fuzz-${name} ${options} ${work} ${seeds})
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 600)
 endforeach()

@@ -162,19 +162,22 @@ TEST(Kanayama, TakesOnlyItsOwnGains) {
         << b.error.str();
 }
 
-TEST(YamlText, ADocumentBeginningWithACommaIsRefusedNotHungOn) {
-    // yaml-cpp 0.7's LoadAll never returns on these (found by fuzz.scenario).
-    for (const auto &[text, line] : std::vector<std::pair<std::string, int>>{
-             {",", 1}, {"  ,", 1}, {"# note\n\n, a", 3}, {valid_text() + "---\n,\n", 0}, {"--- ,", 1}}) {
+TEST(YamlText, TextYamlCppsLoadAllHangsOnIsRefused) {
+    // yaml-cpp 0.7's LoadAll never returns on these (found by fuzz.scenario);
+    // the parser reads the first document with Load and finds a second itself.
+    const std::string fuzz_found = "vehicle:\n  trailers:\n    - {L: 0.229, Lh: 0.048}\n   , direction: backward}\n";
+    for (const std::string &text : {std::string(","), std::string("  ,"), std::string("# note\n\n, a"), fuzz_found,
+                                    valid_text() + "---\n,\n", std::string("--- ,")}) {
         const auto r = parse_scenario(text, "mem.yaml");
         ASSERT_FALSE(r.ok()) << text;
-        EXPECT_NE(r.error.str().find("cannot begin with ','"), std::string::npos) << r.error.str();
-        if (line > 0) {
-            EXPECT_EQ(r.error.line, line) << text;
-        }
+        EXPECT_EQ(r.error.file, "mem.yaml") << r.error.str();
     }
-    // A comma inside a document is the parser's business, as before.
-    EXPECT_TRUE(parse_scenario(valid_text() + "# a, b\n", "mem.yaml").ok());
+    const auto second = parse_scenario(valid_text() + "---\n,\n", "mem.yaml");
+    EXPECT_NE(second.error.message.find("a second YAML document"), std::string::npos) << second.error.str();
+    // Markers of one document, comments and directives are not a second one.
+    EXPECT_TRUE(parse_scenario("%YAML 1.2\n--- # the scenario\n" + valid_text() + "...\n# end\n", "mem.yaml").ok());
+    const auto after_end = parse_scenario(valid_text() + "...\nname: again\n", "mem.yaml");
+    EXPECT_NE(after_end.error.message.find("a second YAML document"), std::string::npos) << after_end.error.str();
 }
 
 TEST(LineReference, DefaultsAndDirection) {
