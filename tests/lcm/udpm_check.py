@@ -27,10 +27,17 @@ DRAIN_S = 1.0        # keep listening this long after the sender exited
 SENDER_TIMEOUT_S = 60.0
 
 
-def receive_while(lc, proc: subprocess.Popen) -> list[tuple[str, bytes]]:
-    """Collects (channel, bytes) from lc until proc has exited and the socket is quiet."""
+def subscribe_all(lc) -> list[tuple[str, bytes]]:
+    """Subscribes lc to every channel and returns the list it fills with (channel, bytes).
+    Call it before the sender starts: LCM's udpm joins the group only at the
+    first subscription, and what was sent before is lost to this receiver."""
     got: list[tuple[str, bytes]] = []
     lc.subscribe(".*", lambda channel, data: got.append((channel, bytes(data))))
+    return got
+
+
+def receive_while(lc, got: list[tuple[str, bytes]], proc: subprocess.Popen) -> list[tuple[str, bytes]]:
+    """Handles lc (subscribed by subscribe_all into got) until proc has exited and the socket is quiet."""
     deadline = time.monotonic() + SENDER_TIMEOUT_S
     quiet_since = None
     while time.monotonic() < deadline:
@@ -62,9 +69,10 @@ def decoder(nsnt):
 def check_replay(args, lcm, nsnt) -> list[str]:
     logged = read_log(lcm, args.log)
     lc = lcm.LCM(args.url)
+    got = subscribe_all(lc)
     proc = subprocess.Popen([str(args.logplayer), "--speed", str(args.speed), "--lcm-url", args.url,
                              str(args.log)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    got = receive_while(lc, proc)
+    got = receive_while(lc, got, proc)
     failures = []
     if proc.returncode != 0:
         failures.append(f"lcm-logplayer exited {proc.returncode}: {proc.stderr.read().decode()}")
@@ -91,10 +99,11 @@ def check_replay(args, lcm, nsnt) -> list[str]:
 
 def check_live(args, lcm, nsnt) -> list[str]:
     lc = lcm.LCM(args.url)
+    got = subscribe_all(lc)
     proc = subprocess.Popen([str(args.sim), str(args.scenario), "--ideal", "--duration", str(args.duration),
                              "--quiet", "--lcm", args.url, "--lcm-log", str(args.log)],
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    got = receive_while(lc, proc)
+    got = receive_while(lc, got, proc)
     failures = []
     if proc.returncode != 0:
         failures.append(f"nsnt-sim exited {proc.returncode}: {proc.stderr.read().decode()}")
