@@ -18,6 +18,18 @@ void semihost_write0(const char *text)
     (void)semihost_call(SYS_WRITE0, text);
 }
 
+void semihost_write_u32(uint32_t value)
+{
+    char digits[11];
+    char *p = &digits[10];
+    *p = '\0';
+    do {
+        *--p = (char)('0' + (char)(value % 10u));
+        value /= 10u;
+    } while (value != 0u);
+    semihost_write0(p);
+}
+
 void semihost_exit(int32_t code)
 {
     /* SYS_EXIT_EXTENDED carries the exit code (plain SYS_EXIT on AArch32

@@ -1,4 +1,6 @@
-/* QEMU mps2-an386 (Cortex-M4): 4 MiB SSRAM1 for code at 0, 4 MiB SSRAM2/3 for data. */
+/* QEMU mps2-an385 (Cortex-M3) and mps2-an386 (Cortex-M4): the same memory map
+ * (ARM AN385/AN386; QEMU hw/arm/mps2.c): 4 MiB ZBT SSRAM1 at 0 for code,
+ * 4 MiB ZBT SSRAM2/3 at 0x20000000 for data. */
 MEMORY
 {
   CODE (rx)  : ORIGIN = 0x00000000, LENGTH = 4M

@@ -1,5 +1,5 @@
-/* hal_selftest.c - HAL backend of the Cortex-M4F self-test: exact state
- * feedback from a float vehicle model that uses the core's own kinematics.
+/* hal_selftest.c - HAL backend of the port's images: exact measurements
+ * from a float vehicle model that uses the core's own kinematics.
  * (The independent double-precision plant is the host simulator's job; here
  * the point is that the core runs, in single precision, on a bare target.) */
 #include "hal_selftest.h"
@@ -15,6 +15,18 @@ static float g_beta_rad[NSNT_MAX_TRAILERS];
 static nsnt_pose_t g_q_N;
 static nsnt_wheel_speeds_t g_cmd;
 static uint32_t g_time_us;
+static uint32_t g_camera_period_us; /* 0: camera off */
+static int16_t g_camera_waiting;    /* 1: a pose taken and not read yet */
+static nsnt_pose_t g_camera_pose;
+static uint32_t g_camera_capture_us;
+
+/* The camera takes the model's pose at the current time. */
+static void camera_take(void)
+{
+    g_camera_pose = g_q_N;
+    g_camera_capture_us = g_time_us;
+    g_camera_waiting = 1;
+}
 
 void hal_selftest_reset(const nsnt_chain_t *chain, const nsnt_tractor_t *tractor, const float *beta_rad,
                         const nsnt_pose_t *q_N)
@@ -29,6 +41,17 @@ void hal_selftest_reset(const nsnt_chain_t *chain, const nsnt_tractor_t *tractor
     g_cmd.right_radps = 0.0f;
     g_cmd.left_radps = 0.0f;
     g_time_us = 0u;
+    g_camera_period_us = 0u;
+    g_camera_waiting = 0;
+}
+
+void hal_selftest_camera(uint32_t period_us)
+{
+    g_camera_period_us = period_us;
+    g_camera_waiting = 0;
+    if (period_us > 0u) {
+        camera_take();
+    }
 }
 
 void hal_selftest_advance(float dt_s, uint16_t n_sub)
@@ -53,6 +76,9 @@ void hal_selftest_advance(float dt_s, uint16_t n_sub)
         }
     }
     g_time_us += (uint32_t)(dt_s * 1.0e6f + 0.5f);
+    if (g_camera_period_us > 0u && g_time_us % g_camera_period_us == 0u) {
+        camera_take();
+    }
 }
 
 nsnt_pose_t hal_selftest_pose(void)
@@ -89,9 +115,13 @@ nsnt_status_t nsnt_hal_read_guidance_pose(nsnt_pose_t *q_N)
 
 nsnt_status_t nsnt_hal_read_camera_pose(nsnt_pose_t *z, uint32_t *capture_us)
 {
-    (void)z;
-    (void)capture_us;
-    return NSNT_ERR_NO_DATA;
+    if (!g_camera_waiting) {
+        return NSNT_ERR_NO_DATA;
+    }
+    *z = g_camera_pose;
+    *capture_us = g_camera_capture_us;
+    g_camera_waiting = 0;
+    return NSNT_OK;
 }
 
 void nsnt_hal_write_wheel_speeds(float right_radps, float left_radps)

@@ -1,4 +1,4 @@
-/* selftest_main.c - the control core on a bare Cortex-M4F: the cascade
+/* selftest_main.c - the control core on a bare Cortex-M (NSNT_ARM_TARGET): the cascade
  * identity of Theorem 1 on a 20-trailer chain, and experiment EA closed
  * through the 100 Hz task. Exit status 0 when both hold, and the figures on
  * the semihosting console. */
@@ -15,15 +15,8 @@
 /* Writes "label value unit" with value printed as an integer. */
 static void report(const char *label, uint32_t value, const char *unit)
 {
-    char digits[12];
-    char *p = &digits[11];
-    *p = '\0';
-    do {
-        *--p = (char)('0' + (char)(value % 10u));
-        value /= 10u;
-    } while (value != 0u && p > digits);
     semihost_write0(label);
-    semihost_write0(p);
+    semihost_write_u32(value);
     semihost_write0(unit);
 }
 
@@ -90,7 +83,8 @@ int main(void)
     const uint32_t identity_ppm = cascade_identity_ppm();
     const uint32_t ea_um = experiment_ea_um(&finite);
     int32_t failures = 0;
-    report("nsnt self-test (Cortex-M4F, single precision): cascade identity N=20: ", identity_ppm, " ppm\n");
+    semihost_write0("nsnt self-test (" NSNT_ARM_TARGET ")\n");
+    report("nsnt self-test: cascade identity N=20: ", identity_ppm, " ppm\n");
     report("nsnt self-test: EA final guidance position error after 120 s: ", ea_um, " um\n");
     if (identity_ppm > 100u) {
         semihost_write0("FAIL: u_N differs from Phi by more than 100 ppm\n");

@@ -1,5 +1,6 @@
-/* startup.c - reset handler and vector table for the Cortex-M4F self-test:
- * copy .data, clear .bss, enable the FPU, run main, exit through semihosting. */
+/* startup.c - reset handler and vector table of the port's images (Cortex-M3
+ * and Cortex-M4F): copy .data, clear .bss, enable the FPU where there is one,
+ * run main, exit through semihosting with main's status. */
 #include <stdint.h>
 
 #include "semihost.h"
@@ -23,14 +24,17 @@ void nsnt_reset_handler(void)
     for (dst = &_bss_start; dst < &_bss_end; ++dst) {
         *dst = 0u;
     }
+#if defined(__ARM_FP)
+    /* Built for the FPU (-mfloat-abi=hard): it must be on before main. */
     CPACR |= (0xFu << 20); /* full access to CP10/CP11: the FPU */
     __asm__ volatile("dsb\n isb" ::: "memory");
+#endif
     semihost_exit(main());
 }
 
 void nsnt_fault_handler(void)
 {
-    semihost_write0("nsnt self-test: hard fault\n");
+    semihost_write0("nsnt: hard fault\n");
     semihost_exit(3);
 }
 
