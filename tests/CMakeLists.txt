@@ -3,7 +3,8 @@
 #   host_sim/  plant, scenario parser, nsnt-sim command, closed-loop runs
 #   tools/     the Python plotting tool (needs the project venv)
 #   lcm/       LCM message types, nsnt-sim's LCM log and udpm streams (docs/lcm.md)
-#   cross/     portability check and the freestanding Cortex-M4F self-test
+#   cross/     portability check and the freestanding Cortex-M4F and Cortex-M3 self-tests
+#   timing/    instructions per control period under QEMU, within budgets
 #   can/       the CAN message set's codec, cross-checked with cantools (needs the venv)
 #   can_bridge/ the PC side of the CAN link, tools/nsnt_can_bridge.py (needs the venv)
 find_package(GTest REQUIRED)
@@ -14,6 +15,7 @@ set(NSNT_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 
 add_subdirectory(unit)
 add_subdirectory(cross)
+add_subdirectory(timing)
 if(TARGET nsnt_f28_hal)
   add_subdirectory(f28335)  # F28335 drivers on RAM register blocks
 endif()

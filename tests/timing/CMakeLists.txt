@@ -1,0 +1,66 @@
+# Deterministic timing: instructions per control period of the 100 Hz task
+# (estimator on, camera at 25 Hz; ports/arm_mps2/bench_main.c), counted under
+# QEMU by the plugin of bench/qemu_insn. QEMU's counts are exact and the same
+# every run, so a budget is the count measured when it was set plus about 2 %:
+# a test fails when a change makes a period costlier than that. Lower the
+# budgets when the core gets faster (docs/performance.md says how to measure).
+#
+#  - timing.plugin_probe: the plugin counts a known instruction stream exactly
+#    (plugin_probe.S);
+#  - timing.build_images: builds the bench images for both targets (a fixture
+#    of the tests below);
+#  - timing.<target>_n<N>: mean and max instructions per period within the
+#    budget, and as many periods counted as the image ran.
+# All are skipped, with the reason, without arm-none-eabi-gcc or qemu-system-arm.
+if(TARGET nsnt_insn_count)
+  set(plugin $<TARGET_FILE:nsnt_insn_count>)
+else()
+  set(plugin ${CMAKE_BINARY_DIR}/bench/qemu_insn/no-plugin-without-qemu.so) # the scripts say so and skip
+endif()
+set(images ${CMAKE_BINARY_DIR}/timing)
+
+add_test(NAME timing.plugin_probe
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_plugin_probe.sh ${plugin}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/plugin_probe.S ${PROJECT_SOURCE_DIR}/ports/arm_mps2/mps2.ld
+                 ${CMAKE_CURRENT_BINARY_DIR}/probe)
+set_tests_properties(timing.plugin_probe PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS timing
+                     PASS_REGULAR_EXPRESSION "plugin probe: PASS")
+
+if(NOT TARGET nsnt-config-gen)
+  return() # the bench images need EA's configuration, generated on the host
+endif()
+add_test(NAME timing.build_images
+         COMMAND bash ${PROJECT_SOURCE_DIR}/ports/arm_mps2/build.sh ${PROJECT_SOURCE_DIR} ${images}
+                 $<TARGET_FILE:nsnt-config-gen> cortex-m4f cortex-m3)
+set_tests_properties(timing.build_images PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS timing
+                     FIXTURES_SETUP nsnt_timing_images)
+
+# nsnt_timing_test(<target> <N> <max mean> <max max>): the budget of one image.
+function(nsnt_timing_test target n max_mean max_max)
+  string(REPLACE "-" "_" name ${target})
+  add_test(NAME timing.${name}_n${n}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_timing.sh ${PROJECT_SOURCE_DIR} ${plugin}
+                   ${images}/${target}/nsnt_bench_n${n}.elf ${max_mean} ${max_max})
+  set_tests_properties(timing.${name}_n${n} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS timing
+                       FIXTURES_REQUIRED nsnt_timing_images)
+endfunction()
+
+# Budgets: instructions per period, mean and max over 3000 periods. Measured
+# on the float core of this tree (mean / max), budget = measured x 1.02:
+#   target      N    mean       max
+#   cortex-m4f   1    2423.1     2916
+#   cortex-m4f   3    3077.0     3758
+#   cortex-m4f  10    5943.4     6945
+#   cortex-m4f  20    8901.7    10228
+#   cortex-m3    1   25122.2    29033
+#   cortex-m3    3   34838.7    40605
+#   cortex-m3   10   70565.0    78976
+#   cortex-m3   20  110303.4   123643
+nsnt_timing_test(cortex-m4f 1 2472 2975)
+nsnt_timing_test(cortex-m4f 3 3139 3834)
+nsnt_timing_test(cortex-m4f 10 6063 7084)
+nsnt_timing_test(cortex-m4f 20 9080 10433)
+nsnt_timing_test(cortex-m3 1 25625 29614)
+nsnt_timing_test(cortex-m3 3 35536 41418)
+nsnt_timing_test(cortex-m3 10 71977 80556)
+nsnt_timing_test(cortex-m3 20 112510 126116)
