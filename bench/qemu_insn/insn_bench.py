@@ -105,8 +105,9 @@ def module_of_object(path):
     library = re.search(r"lib(\w+)\.a\(", path)
     if library:
         return "lib" + library.group(1)
-    base = os.path.basename(path)
-    return re.sub(r"(\.c)?\.(obj|o)$", "", base)
+    core = path.rsplit("firmware/src/", 1)
+    name = core[1] if len(core) == 2 else os.path.basename(path)  # "kinematics", "fixed/kinematics"
+    return re.sub(r"(\.c)?\.(obj|o)$", "", name)
 
 
 def read_modules(map_path):

@@ -43,7 +43,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/qemu_machine.txt "${NSNT_QEMU_MACHINE}\n"
 
 # The core, the HAL backend and the runtime, compiled once for every image
 # (--gc-sections drops what an image does not call).
-file(GLOB NSNT_CORE_SOURCES ${NSNT_ROOT}/firmware/src/*.c)
+file(GLOB_RECURSE NSNT_CORE_SOURCES ${NSNT_ROOT}/firmware/src/*.c) # with any subfolder (fixed/)
 add_library(nsnt_port OBJECT
   ${NSNT_CORE_SOURCES}
   startup.c

@@ -10,9 +10,9 @@ if [ $# -lt 4 ]; then
   echo "usage: $0 SRC BUILD CONFIG_GEN TARGET... [-- CMAKE_ARGS...]" >&2
   exit 2
 fi
-src=$1
-build=$2
-config_gen=$3
+src=$(realpath "$1")
+build=$(realpath -m "$2")
+config_gen=$(realpath -m "$3")
 shift 3
 targets=()
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do
