@@ -175,10 +175,33 @@ static enum marker marker_at(uint64_t addr)
     return MARK_NONE;
 }
 
-static int is_one_of(const char *mnemonic, const char *const *list)
+static const char *const condition_codes[] = {"eq", "ne", "cs", "cc", "mi", "pl", "vs", "vc", "hi",
+                                              "ls", "ge", "lt", "gt", "le", "hs", "lo", "al", NULL};
+
+/* Returns 1 when mnemonic is base, or base with a condition code (inside an
+ * IT block: "vaddeq", "popne", "bxeq"; a conditional branch: "bne"). */
+static int is_form_of(const char *mnemonic, const char *base)
 {
-    for (; *list != NULL; ++list) {
-        if (strcmp(mnemonic, *list) == 0) {
+    const size_t n = strlen(base);
+    const char *const *cc;
+    if (strncmp(mnemonic, base, n) != 0) {
+        return 0;
+    }
+    if (mnemonic[n] == '\0') {
+        return 1;
+    }
+    for (cc = condition_codes; *cc != NULL; ++cc) {
+        if (strcmp(mnemonic + n, *cc) == 0) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static int is_form_of_one(const char *mnemonic, const char *const *bases)
+{
+    for (; *bases != NULL; ++bases) {
+        if (is_form_of(mnemonic, *bases)) {
             return 1;
         }
     }
@@ -186,14 +209,12 @@ static int is_one_of(const char *mnemonic, const char *const *list)
 }
 
 /* Returns the class of one instruction from its disassembly
- * ("vadd.f32 s0, s1, s2", "beq.w #0x1a4", "pop {r4, pc}"). */
+ * ("vadd.f32 s0, s1, s2", "vaddeq.f32 s0, s0, s15", "beq.w #0x1a4", "pop {r4, pc}"). */
 static enum insn_class classify(const char *disas)
 {
     static const char *const fp_arith[] = {"vadd", "vsub", "vmul",  "vnmul", "vfma", "vfms",  "vfnma", "vfnms",
                                            "vmla", "vmls", "vnmla", "vnmls", "vcvt", "vcvtr", NULL};
     static const char *const branches[] = {"b", "bl", "blx", "bx", "cbz", "cbnz", "tbb", "tbh", NULL};
-    static const char *const conditions[] = {"eq", "ne", "cs", "cc", "mi", "pl", "vs", "vc", "hi",
-                                             "ls", "ge", "lt", "gt", "le", "hs", "lo", "al", NULL};
     char mnemonic[16];
     size_t n = 0u;
     while (disas[n] != '\0' && disas[n] != ' ' && disas[n] != '\t' && disas[n] != '.' && n + 1u < sizeof mnemonic) {
@@ -202,22 +223,22 @@ static enum insn_class classify(const char *disas)
     }
     mnemonic[n] = '\0';
     if (mnemonic[0] == 'v') {
-        if (is_one_of(mnemonic, fp_arith)) {
+        if (is_form_of_one(mnemonic, fp_arith)) {
             return CLASS_FP_ARITH;
         }
-        if (strcmp(mnemonic, "vdiv") == 0) {
+        if (is_form_of(mnemonic, "vdiv")) {
             return CLASS_FP_DIV;
         }
-        if (strcmp(mnemonic, "vsqrt") == 0) {
+        if (is_form_of(mnemonic, "vsqrt")) {
             return CLASS_FP_SQRT;
         }
         return CLASS_FP_OTHER;
     }
-    if (is_one_of(mnemonic, branches) || (n == 3u && mnemonic[0] == 'b' && is_one_of(mnemonic + 1, conditions))) {
+    if (is_form_of_one(mnemonic, branches)) {
         return CLASS_BRANCH;
     }
     if (strncmp(mnemonic, "ldr", 3) == 0 || strncmp(mnemonic, "str", 3) == 0 || strncmp(mnemonic, "ldm", 3) == 0 ||
-        strncmp(mnemonic, "stm", 3) == 0 || strcmp(mnemonic, "push") == 0 || strcmp(mnemonic, "pop") == 0) {
+        strncmp(mnemonic, "stm", 3) == 0 || is_form_of(mnemonic, "push") || is_form_of(mnemonic, "pop")) {
         /* A load into pc ("ldr pc, [sp], #4", "pop {r4, pc}") is a return or a jump. */
         const char *operands = disas + n;
         while (*operands != '\0' && *operands != ' ' && *operands != '\t') {

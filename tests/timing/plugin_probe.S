@@ -1,8 +1,8 @@
 /* plugin_probe.S - a known instruction stream for checking the
  * instruction-count plugin exactly (run_plugin_probe.sh). PROBE_PERIODS
  * times: call probe_begin, six nops, call probe_end. A period from
- * probe_begin to probe_end is then 8 instructions: probe_begin's bx, the six
- * nops and the bl to probe_end. Between probe_mid_a and probe_mid_b lie 3
+ * probe_begin to probe_end is then 9 instructions: probe_begin's push and
+ * pop (into pc), the six nops and the bl to probe_end. Between probe_mid_a and probe_mid_b lie 3
  * nops inside one straight run of code, so a period bounded by those two
  * labels starts and ends in the middle of a translation block. The probe
  * prints "periods N" and exits with status 0 through semihosting. */
@@ -46,7 +46,8 @@ probe_mid_b:
     .thumb_func
     .type probe_begin, %function
 probe_begin:
-    bx lr
+    push {r4, lr}
+    pop {r4, pc}                /* a return through a load of pc */
     .size probe_begin, . - probe_begin
 
     .thumb_func

@@ -2,9 +2,10 @@
 # Checks the instruction-count plugin on a known instruction stream
 # (plugin_probe.S, Cortex-M3 on mps2-an385):
 #   run_plugin_probe.sh PLUGIN PROBE_SOURCE LINKER_SCRIPT WORK_DIR
-#  1. periods bounded by two functions' entries: 5 periods of exactly 8
-#     instructions, 5 of them in probe_begin and 35 in nsnt_reset_handler;
-#     10 branches (bx lr, bl) and 30 others (nop) in the instruction mix;
+#  1. periods bounded by two functions' entries: 5 periods of exactly 9
+#     instructions, 10 of them in probe_begin and 35 in nsnt_reset_handler;
+#     in the instruction mix 10 branches (pop into pc, bl), 5 loads/stores
+#     (push) and 30 others (nop);
 #  2. periods bounded by two addresses inside one straight run of code (the
 #     middle of a translation block): 5 periods of exactly 3;
 #  3. a missing end address is refused with a message naming it.
@@ -41,9 +42,9 @@ expect() { # report line
   fi
 }
 run "begin=$(addr probe_begin),end=$(addr probe_end),syms=$functions,out=$work/functions.report"
-for line in "periods 5" "sum 40" "mean 8.000" "max 8" "min 8" "unmatched 0" \
-            "func 35 nsnt_reset_handler" "func 5 probe_begin" "class 10 branch" "class 30 other" \
-            "class 0 load_store" "class 0 fp_arith"; do
+for line in "periods 5" "sum 45" "mean 9.000" "max 9" "min 9" "unmatched 0" \
+            "func 35 nsnt_reset_handler" "func 10 probe_begin" "class 10 branch" "class 5 load_store" \
+            "class 30 other" "class 0 fp_arith"; do
   expect "$work/functions.report" "$line"
 done
 if [ "$(grep -c '^func ' "$work/functions.report")" -ne 2 ]; then
