@@ -5,6 +5,7 @@
 add_library(nsnt_core STATIC
   src/status.c
   src/mathf.c
+  src/trig.c
   src/vehicle.c
   src/kinematics.c
   src/cascade.c
@@ -18,7 +19,11 @@ add_library(nsnt_core STATIC
 target_include_directories(nsnt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nsnt_core PUBLIC m)
 nsnt_firmware_warnings(nsnt_core)
+# No errno from libm: sqrt and fabs then compile to the FPU's instructions
+# (nsnt/mathf.h), and the core reads no errno anyway.
+target_compile_options(nsnt_core PRIVATE -fno-math-errno)
 
 add_library(nsnt_task STATIC src/control_task.c)
 target_link_libraries(nsnt_task PUBLIC nsnt_core)
 nsnt_firmware_warnings(nsnt_task)
+target_compile_options(nsnt_task PRIVATE -fno-math-errno)

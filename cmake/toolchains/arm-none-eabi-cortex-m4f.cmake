@@ -6,7 +6,9 @@ set(CMAKE_SYSTEM_PROCESSOR arm)
 set(CMAKE_C_COMPILER arm-none-eabi-gcc)
 set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 set(NSNT_M4F_FLAGS "-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16")
-set(CMAKE_C_FLAGS_INIT "${NSNT_M4F_FLAGS} -ffreestanding -ffunction-sections -fdata-sections")
+# -fno-math-errno: the core reads no errno, so __builtin_sqrtf is vsqrt.f32
+# alone, with no call kept for a negative argument.
+set(CMAKE_C_FLAGS_INIT "${NSNT_M4F_FLAGS} -ffreestanding -fno-math-errno -ffunction-sections -fdata-sections")
 set(CMAKE_EXE_LINKER_FLAGS_INIT "${NSNT_M4F_FLAGS} -nostdlib -nostartfiles -Wl,--gc-sections")
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)

@@ -16,6 +16,7 @@ nsnt_unit_test(reference_test reference_test.cpp)
 nsnt_unit_test(vehicle_test vehicle_test.cpp)
 nsnt_unit_test(steady_state_test steady_state_test.cpp)
 nsnt_unit_test(mathf_test mathf_test.cpp)
+nsnt_unit_test(trig_test trig_test.cpp)
 nsnt_unit_test(status_test status_test.cpp)
 
 # The task test links the host HAL backend, the fake it drives, and EA's
