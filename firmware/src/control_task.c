@@ -23,6 +23,7 @@ nsnt_check_t nsnt_control_task_init(nsnt_control_task_t *task, const nsnt_contro
         return check;
     }
     task->cfg = c;
+    nsnt_controller_coeffs_init(&task->cfg, &task->coeffs);
     task->dt_s = 1.0f / c.rate_hz;
     task->period_us = (uint32_t)(1.0e6f / c.rate_hz + 0.5f);
     (void)nsnt_ref_init(&task->ref_gen, &task->cfg.reference); /* already checked above */
@@ -71,7 +72,7 @@ nsnt_check_t nsnt_control_task_use_estimator(nsnt_control_task_t *task, const ns
  * NSNT_ERR_ESTIMATE_NONFINITE, NSNT_ERR_NO_FIX or NSNT_ERR_CAMERA_SILENT, and
  * writes the estimate to q_N. */
 static nsnt_status_t estimate_pose(nsnt_control_task_t *task, uint32_t now_us, const float *beta_rad,
-                                   int16_t joint_angles_ok, nsnt_pose_t *q_N)
+                                   const nsnt_sincos_t *beta_sc, int16_t joint_angles_ok, nsnt_pose_t *q_N)
 {
     nsnt_estimator_t *est = &task->estimator;
     nsnt_wheel_speeds_t wheels;
@@ -85,7 +86,7 @@ static nsnt_status_t estimate_pose(nsnt_control_task_t *task, uint32_t now_us, c
         wheels.right_radps = NAN; /* the predictor keeps its pose and says so */
         wheels.left_radps = NAN;
     }
-    status = nsnt_estimator_predict(est, now_us, wheels, beta_rad);
+    status = nsnt_estimator_predict_sc(est, now_us, wheels, beta_rad, beta_sc);
     while (n < NSNT_CAMERA_SAMPLES_PER_PERIOD && nsnt_hal_read_camera_pose(&z, &capture_us) == NSNT_OK) {
         const nsnt_fuse_result_t r = nsnt_estimator_fuse(est, &z, capture_us);
         if (r == NSNT_FUSE_ACCEPTED || r == NSNT_FUSE_FIRST_FIX) {
@@ -302,6 +303,7 @@ static int16_t take_start(nsnt_control_task_t *task)
 nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
 {
     nsnt_controller_input_t in;
+    nsnt_sincos_t beta_sc[NSNT_MAX_TRAILERS]; /* of the joint angles: predictor and cascade */
     nsnt_telemetry_t *tm = &task->telemetry;
     nsnt_status_t status;
     nsnt_status_t pose_status = NSNT_OK;
@@ -345,8 +347,9 @@ nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
     /* inputs_ok: the joint angles, the wheel speeds (with the estimator) and
      * the pose were all read. */
     inputs_ok = (int16_t)(nsnt_hal_read_joint_angles(in.beta_rad, n) == NSNT_OK);
+    nsnt_sincosf_array(in.beta_rad, beta_sc, n);
     if (task->use_estimator) {
-        pose_status = estimate_pose(task, now_us, in.beta_rad, inputs_ok, &in.q_N);
+        pose_status = estimate_pose(task, now_us, in.beta_rad, beta_sc, inputs_ok, &in.q_N);
         if (pose_status == NSNT_ERR_SENSOR) {
             inputs_ok = 0;
         }
@@ -366,7 +369,7 @@ nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
     /* Reference time from the period counter, not the clock: it cannot
      * drift or jump; its phase is taken from the counter in integers
      * (nsnt_ref_sample_step), so it keeps its precision however long the run. */
-    status = nsnt_controller_compute_step(&task->cfg, &task->ref_gen, task->step, &in, tm);
+    status = nsnt_controller_compute_step_sc(&task->cfg, &task->coeffs, &task->ref_gen, task->step, &in, beta_sc, tm);
     if (pose_status == NSNT_ERR_CAMERA_SILENT && !task->stopping) {
         task->stopping = 1;
         task->stop_step = task->step;

@@ -1,7 +1,6 @@
 /* controller.c - one period of the cascade-like control law (paper Fig. 2). */
 #include "nsnt/controller.h"
 
-#include <math.h>
 #include <stddef.h>
 
 #include "nsnt/cascade.h"
@@ -53,7 +52,7 @@ static int16_t joint_limit_reached(const nsnt_controller_cfg_t *cfg, const float
 {
     uint16_t i;
     for (i = 0u; i < cfg->model.n_trailers; ++i) {
-        if (cfg->joint_limit_rad[i] > 0.0f && fabsf(beta_rad[i]) >= cfg->joint_limit_rad[i]) {
+        if (cfg->joint_limit_rad[i] > 0.0f && nsnt_fabsf(beta_rad[i]) >= cfg->joint_limit_rad[i]) {
             return 1;
         }
     }
@@ -86,30 +85,59 @@ void nsnt_controller_command_zero(nsnt_telemetry_t *tm)
     tm->jackknife_joints = 0u;
 }
 
-static nsnt_status_t compute(const nsnt_controller_cfg_t *cfg, nsnt_ref_gen_t *gen, float t_s, const uint32_t *step,
-                             const nsnt_controller_input_t *in, nsnt_telemetry_t *tm);
+void nsnt_controller_coeffs_init(const nsnt_controller_cfg_t *cfg, nsnt_controller_coeffs_t *k)
+{
+    nsnt_chain_coeffs_init(&cfg->model, &k->model);
+    nsnt_tractor_coeffs_init(&cfg->tractor, &k->tractor);
+}
+
+static nsnt_status_t compute(const nsnt_controller_cfg_t *cfg, const nsnt_controller_coeffs_t *k, nsnt_ref_gen_t *gen,
+                             float t_s, const uint32_t *step, const nsnt_controller_input_t *in,
+                             const nsnt_sincos_t *beta_sc, nsnt_telemetry_t *tm);
+
+/* compute() with the constants and the joint angles' sines derived here. */
+static nsnt_status_t compute_own(const nsnt_controller_cfg_t *cfg, nsnt_ref_gen_t *gen, float t_s, const uint32_t *step,
+                                 const nsnt_controller_input_t *in, nsnt_telemetry_t *tm)
+{
+    nsnt_controller_coeffs_t k;
+    nsnt_sincos_t beta_sc[NSNT_MAX_TRAILERS];
+    nsnt_controller_coeffs_init(cfg, &k);
+    nsnt_sincosf_array(in->beta_rad, beta_sc, cfg->model.n_trailers);
+    return compute(cfg, &k, gen, t_s, step, in, beta_sc, tm);
+}
 
 nsnt_status_t nsnt_controller_compute(const nsnt_controller_cfg_t *cfg, nsnt_ref_gen_t *gen, float t_s,
                                       const nsnt_controller_input_t *in, nsnt_telemetry_t *tm)
 {
-    return compute(cfg, gen, t_s, NULL, in, tm);
+    return compute_own(cfg, gen, t_s, NULL, in, tm);
 }
 
 nsnt_status_t nsnt_controller_compute_step(const nsnt_controller_cfg_t *cfg, nsnt_ref_gen_t *gen, uint32_t step,
                                            const nsnt_controller_input_t *in, nsnt_telemetry_t *tm)
 {
-    return compute(cfg, gen, (float)step * (1.0f / cfg->rate_hz), &step, in, tm);
+    return compute_own(cfg, gen, (float)step * (1.0f / cfg->rate_hz), &step, in, tm);
+}
+
+nsnt_status_t nsnt_controller_compute_step_sc(const nsnt_controller_cfg_t *cfg, const nsnt_controller_coeffs_t *k,
+                                              nsnt_ref_gen_t *gen, uint32_t step, const nsnt_controller_input_t *in,
+                                              const nsnt_sincos_t *beta_sc, nsnt_telemetry_t *tm)
+{
+    /* The generator's 1 / rate once it has one: the same float as 1.0f / rate_hz. */
+    const float dt_s = gen->has_rate ? gen->dt_s : 1.0f / cfg->rate_hz;
+    return compute(cfg, k, gen, (float)step * dt_s, &step, in, beta_sc, tm);
 }
 
 /* One period at t_s; the reference at period *step when step is not NULL,
  * else at t_s. */
-static nsnt_status_t compute(const nsnt_controller_cfg_t *cfg, nsnt_ref_gen_t *gen, float t_s, const uint32_t *step,
-                             const nsnt_controller_input_t *in, nsnt_telemetry_t *tm)
+static nsnt_status_t compute(const nsnt_controller_cfg_t *cfg, const nsnt_controller_coeffs_t *k, nsnt_ref_gen_t *gen,
+                             float t_s, const uint32_t *step, const nsnt_controller_input_t *in,
+                             const nsnt_sincos_t *beta_sc, nsnt_telemetry_t *tm)
 {
     const uint16_t n = cfg->model.n_trailers;
     const nsnt_twist_t zero = {0.0f, 0.0f};
     nsnt_twist_t u_chain[NSNT_MAX_TRAILERS + 1];
     nsnt_scaled_command_t scaled;
+    nsnt_sincos_t ref_heading_sc;
     nsnt_status_t status;
     uint16_t i;
 
@@ -124,7 +152,8 @@ static nsnt_status_t compute(const nsnt_controller_cfg_t *cfg, nsnt_ref_gen_t *g
     tm->faults = NSNT_FAULT_NONE;
     nsnt_controller_command_zero(tm);
 
-    status = (step != NULL) ? nsnt_ref_sample_step(gen, *step, &tm->ref) : nsnt_ref_sample(gen, t_s, &tm->ref);
+    status = (step != NULL) ? nsnt_ref_sample_step_sc(gen, *step, &tm->ref, &ref_heading_sc)
+                            : nsnt_ref_sample_sc(gen, t_s, &tm->ref, &ref_heading_sc);
     if (status != NSNT_OK) {
         /* No reference at this instant: report it as zero, not as the
          * previous period's. */
@@ -143,10 +172,10 @@ static nsnt_status_t compute(const nsnt_controller_cfg_t *cfg, nsnt_ref_gen_t *g
         return NSNT_ERR_SENSOR;
     }
 
-    tm->phi = nsnt_outer_loop(&cfg->outer, &tm->ref, &in->q_N);      /* outer loop */
-    nsnt_cascade_chain(&cfg->model, in->beta_rad, tm->phi, u_chain); /* eq. (20)/(29) */
+    tm->phi = nsnt_outer_loop_sc(&cfg->outer, &tm->ref, ref_heading_sc, &in->q_N); /* outer loop */
+    nsnt_cascade_chain_sc(&k->model, beta_sc, tm->phi, u_chain);                   /* eq. (20)/(29) */
     tm->u0_raw = u_chain[0];
-    scaled = nsnt_velocity_scale(&cfg->tractor, tm->u0_raw); /* wheel limits */
+    scaled = nsnt_velocity_scale_k(&k->tractor, tm->u0_raw); /* wheel limits */
     if (!twist_finite(scaled.u0s) || !nsnt_isfinite(scaled.wheels.right_radps) ||
         !nsnt_isfinite(scaled.wheels.left_radps)) {
         /* Reachable when a model offset is tiny and a joint angle huge: the

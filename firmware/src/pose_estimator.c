@@ -2,7 +2,6 @@
  * delayed camera poses by a latency-compensated complementary filter. */
 #include "nsnt/pose_estimator.h"
 
-#include <math.h>
 #include <stddef.h>
 
 #include "nsnt/kinematics.h"
@@ -65,6 +64,8 @@ void nsnt_estimator_init(nsnt_estimator_t *est, const nsnt_estimator_cfg_t *cfg,
     const nsnt_estimator_cfg_t c = *cfg;      /* before the reset: cfg may point into est */
     *est = zero_state;
     est->cfg = c;
+    nsnt_chain_coeffs_init(&c.chain, &est->chain_k);
+    nsnt_tractor_coeffs_init(&c.tractor, &est->tractor_k);
     est->count = 1u;
     est->history[0].t_us = t_us;
 }
@@ -83,6 +84,14 @@ static int16_t pose_finite(const nsnt_pose_t *p)
 nsnt_status_t nsnt_estimator_predict(nsnt_estimator_t *est, uint32_t t_us, nsnt_wheel_speeds_t wheels,
                                      const float *beta_rad)
 {
+    nsnt_sincos_t beta_sc[NSNT_MAX_TRAILERS];
+    nsnt_sincosf_array(beta_rad, beta_sc, est->cfg.chain.n_trailers);
+    return nsnt_estimator_predict_sc(est, t_us, wheels, beta_rad, beta_sc);
+}
+
+nsnt_status_t nsnt_estimator_predict_sc(nsnt_estimator_t *est, uint32_t t_us, nsnt_wheel_speeds_t wheels,
+                                        const float *beta_rad, const nsnt_sincos_t *beta_sc)
+{
     const nsnt_stamped_pose_t *now = &est->history[est->newest];
     const int32_t dt_us = nsnt_clock_elapsed(t_us, now->t_us);
     const float dt_s = 1.0e-6f * (float)dt_us;
@@ -92,7 +101,9 @@ nsnt_status_t nsnt_estimator_predict(nsnt_estimator_t *est, uint32_t t_us, nsnt_
     int16_t finite = (int16_t)(nsnt_isfinite(wheels.right_radps) && nsnt_isfinite(wheels.left_radps));
 
     for (i = 0u; i < est->cfg.chain.n_trailers; ++i) {
-        finite = (int16_t)(finite && nsnt_isfinite(beta_rad[i]));
+        if (!nsnt_isfinite(beta_rad[i])) {
+            finite = 0;
+        }
     }
     /* The silence grows by the clock's advance, and by at least one
      * control period per prediction (one per task step): a clock that
@@ -104,15 +115,16 @@ nsnt_status_t nsnt_estimator_predict(nsnt_estimator_t *est, uint32_t t_us, nsnt_
         return NSNT_ERR_SENSOR;
     }
     if (est->has_fix) {
-        nsnt_chain_propagate(&est->cfg.chain, beta_rad, nsnt_twist_from_wheels(&est->cfg.tractor, wheels), u);
+        nsnt_chain_propagate_sc(&est->chain_k, beta_sc, nsnt_twist_from_wheels_k(&est->tractor_k, wheels), u);
         {
             const nsnt_twist_t uN = u[est->cfg.chain.n_trailers];
             /* Midpoint heading: exact for the heading, second order for
              * the position, over a 10 ms period. */
             const float theta_mid = next.theta_rad + 0.5f * uN.omega_radps * dt_s;
+            const nsnt_sincos_t mid = nsnt_sincosf(theta_mid);
             next.theta_rad += uN.omega_radps * dt_s;
-            next.x_m += uN.v_mps * dt_s * cosf(theta_mid);
-            next.y_m += uN.v_mps * dt_s * sinf(theta_mid);
+            next.x_m += uN.v_mps * dt_s * mid.cosine;
+            next.y_m += uN.v_mps * dt_s * mid.sine;
         }
         if (!pose_finite(&next)) {
             /* A NaN estimate would pass every innovation gate (comparisons
@@ -210,7 +222,7 @@ nsnt_fuse_result_t nsnt_estimator_fuse(nsnt_estimator_t *est, const nsnt_pose_t 
     since_s = (est->quiet_us > age_us) ? 1.0e-6f * (float)(est->quiet_us - age_us) : 0.0f;
     gate_m = est->cfg.gate_position_m + est->cfg.gate_growth_mps * since_s;
     gate_rad = est->cfg.gate_heading_rad * (gate_m / est->cfg.gate_position_m);
-    if (dx * dx + dy * dy > gate_m * gate_m || fabsf(d_theta) > gate_rad) {
+    if (dx * dx + dy * dy > gate_m * gate_m || nsnt_fabsf(d_theta) > gate_rad) {
         ++est->rejected;
         return NSNT_FUSE_GATED;
     }
@@ -219,8 +231,9 @@ nsnt_fuse_result_t nsnt_estimator_fuse(nsnt_estimator_t *est, const nsnt_pose_t 
         /* Correct the pose at the capture time and move every later pose by
          * the same rigid transform, which keeps the odometry since then. */
         const float dth = est->cfg.gain_heading * d_theta;
-        const float c = cosf(dth);
-        const float s = sinf(dth);
+        const nsnt_sincos_t sc = nsnt_sincosf(dth);
+        const float c = sc.cosine;
+        const float s = sc.sine;
         const float cx = at.x_m + est->cfg.gain_position * dx;
         const float cy = at.y_m + est->cfg.gain_position * dy;
         uint16_t k = (j == est->newest) ? j : ring_next(j);

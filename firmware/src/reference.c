@@ -5,6 +5,7 @@
 #include <stddef.h>
 
 #include "nsnt/mathf.h"
+#include "nsnt/trig.h"
 
 static int16_t all_finite(const float *values, uint16_t n)
 {
@@ -31,10 +32,10 @@ nsnt_check_t nsnt_ref_check(const nsnt_ref_cfg_t *cfg)
         if (!all_finite(p, 8u)) {
             return nsnt_check_make(NSNT_ERR_NONFINITE, 0u, NSNT_WARN_NONE);
         }
-        if (!(fabsf(l->ax_m) > 0.0f) && !(fabsf(l->ay_m) > 0.0f)) {
+        if (!(nsnt_fabsf(l->ax_m) > 0.0f) && !(nsnt_fabsf(l->ay_m) > 0.0f)) {
             return nsnt_check_make(NSNT_ERR_REF_PARAM, 0u, NSNT_WARN_NONE);
         }
-        if (!(fabsf(l->ax_m * l->wx_radps) > 0.0f) && !(fabsf(l->ay_m * l->wy_radps) > 0.0f)) {
+        if (!(nsnt_fabsf(l->ax_m * l->wx_radps) > 0.0f) && !(nsnt_fabsf(l->ay_m * l->wy_radps) > 0.0f)) {
             return nsnt_check_make(NSNT_ERR_REF_SPEED_ZERO, 0u, NSNT_WARN_NONE);
         }
     } else if (cfg->kind == NSNT_REF_LINE) {
@@ -56,12 +57,14 @@ nsnt_check_t nsnt_ref_check(const nsnt_ref_cfg_t *cfg)
 static nsnt_path_point_t lissajous_at(const nsnt_lissajous_t *l, float phase_x, float phase_y)
 {
     nsnt_path_point_t p;
-    const float sx = sinf(phase_x);
-    const float sy = sinf(phase_y);
+    const nsnt_sincos_t scx = nsnt_sincosf(phase_x);
+    const nsnt_sincos_t scy = nsnt_sincosf(phase_y);
+    const float sx = scx.sine;
+    const float sy = scy.sine;
     p.x_m = l->cx_m + l->ax_m * sx;
     p.y_m = l->cy_m + l->ay_m * sy;
-    p.dx_mps = l->ax_m * l->wx_radps * cosf(phase_x);
-    p.dy_mps = l->ay_m * l->wy_radps * cosf(phase_y);
+    p.dx_mps = l->ax_m * l->wx_radps * scx.cosine;
+    p.dy_mps = l->ay_m * l->wy_radps * scy.cosine;
     p.ddx_mps2 = -l->ax_m * l->wx_radps * l->wx_radps * sx;
     p.ddy_mps2 = -l->ay_m * l->wy_radps * l->wy_radps * sy;
     return p;
@@ -72,8 +75,9 @@ nsnt_path_point_t nsnt_ref_path(const nsnt_ref_cfg_t *cfg, float t_s)
     nsnt_path_point_t p;
     if (cfg->kind == NSNT_REF_LINE) {
         const nsnt_line_t *l = &cfg->line;
-        p.dx_mps = l->speed_mps * cosf(l->heading_rad);
-        p.dy_mps = l->speed_mps * sinf(l->heading_rad);
+        const nsnt_sincos_t sc = nsnt_sincosf(l->heading_rad);
+        p.dx_mps = l->speed_mps * sc.cosine;
+        p.dy_mps = l->speed_mps * sc.sine;
         p.x_m = l->x0_m + p.dx_mps * t_s;
         p.y_m = l->y0_m + p.dy_mps * t_s;
         p.ddx_mps2 = 0.0f;
@@ -124,7 +128,7 @@ static uint64_t turns_per_step(float w_radps, float rate_hz)
 {
     int ew = 0;
     int er = 0;
-    const float mw = frexpf(fabsf(w_radps), &ew); /* [0.5, 1), or 0 */
+    const float mw = frexpf(nsnt_fabsf(w_radps), &ew); /* [0.5, 1), or 0 */
     const float mr = frexpf(rate_hz, &er);
     /* Exact 24-bit integers, converted through 32 bits: a float to 64 bits
      * takes a double routine on some targets. */
@@ -169,16 +173,30 @@ nsnt_status_t nsnt_ref_set_rate(nsnt_ref_gen_t *gen, float rate_hz)
 int32_t nsnt_ref_rebase_heading(nsnt_ref_gen_t *gen)
 {
     int32_t turns = 0;
-    if (gen->has_last && fabsf(gen->theta_last_rad) > NSNT_REF_HEADING_WINDOW_RAD) {
-        turns = (int32_t)floorf((gen->theta_last_rad + NSNT_PI_F) / NSNT_TWO_PI_F);
+    if (gen->has_last && nsnt_fabsf(gen->theta_last_rad) > NSNT_REF_HEADING_WINDOW_RAD) {
+        turns = (int32_t)nsnt_floorf((gen->theta_last_rad + NSNT_PI_F) / NSNT_TWO_PI_F);
         gen->theta_last_rad -= (float)turns * NSNT_TWO_PI_F;
     }
     return turns;
 }
 
-static nsnt_status_t sample_point(nsnt_ref_gen_t *gen, const nsnt_path_point_t *pp, nsnt_ref_sample_t *out);
+static nsnt_status_t sample_point(nsnt_ref_gen_t *gen, const nsnt_path_point_t *pp, nsnt_ref_sample_t *out,
+                                  nsnt_sincos_t *heading_sc);
 
 nsnt_status_t nsnt_ref_sample_step(nsnt_ref_gen_t *gen, uint32_t step, nsnt_ref_sample_t *out)
+{
+    nsnt_sincos_t heading_sc;
+    return nsnt_ref_sample_step_sc(gen, step, out, &heading_sc);
+}
+
+nsnt_status_t nsnt_ref_sample(nsnt_ref_gen_t *gen, float t_s, nsnt_ref_sample_t *out)
+{
+    nsnt_sincos_t heading_sc;
+    return nsnt_ref_sample_sc(gen, t_s, out, &heading_sc);
+}
+
+nsnt_status_t nsnt_ref_sample_step_sc(nsnt_ref_gen_t *gen, uint32_t step, nsnt_ref_sample_t *out,
+                                      nsnt_sincos_t *heading_sc)
 {
     nsnt_path_point_t p;
     if (!gen->has_rate) {
@@ -191,29 +209,37 @@ nsnt_status_t nsnt_ref_sample_step(nsnt_ref_gen_t *gen, uint32_t step, nsnt_ref_
     } else {
         p = nsnt_ref_path(&gen->cfg, (float)step * gen->dt_s);
     }
-    return sample_point(gen, &p, out);
+    return sample_point(gen, &p, out, heading_sc);
 }
 
-nsnt_status_t nsnt_ref_sample(nsnt_ref_gen_t *gen, float t_s, nsnt_ref_sample_t *out)
+nsnt_status_t nsnt_ref_sample_sc(nsnt_ref_gen_t *gen, float t_s, nsnt_ref_sample_t *out, nsnt_sincos_t *heading_sc)
 {
     const nsnt_path_point_t p = nsnt_ref_path(&gen->cfg, t_s);
-    return sample_point(gen, &p, out);
+    return sample_point(gen, &p, out, heading_sc);
 }
 
-/* The sample at path point p: C2, the continued heading, the velocities. */
-static nsnt_status_t sample_point(nsnt_ref_gen_t *gen, const nsnt_path_point_t *pp, nsnt_ref_sample_t *out)
+/* The sample at path point p: C2, the continued heading, the velocities,
+ * and the heading's sine and cosine, the unit tangent (negated backward). */
+static nsnt_status_t sample_point(nsnt_ref_gen_t *gen, const nsnt_path_point_t *pp, nsnt_ref_sample_t *out,
+                                  nsnt_sincos_t *heading_sc)
 {
     const nsnt_path_point_t p = *pp;
     const float speed2 = p.dx_mps * p.dx_mps + p.dy_mps * p.dy_mps;
-    const float speed_mps = sqrtf(speed2);
-    float theta_rad;
+    const float speed_mps = nsnt_sqrtf(speed2);
+    float inv_speed2, inv_speed, theta_rad;
 
     if (!(speed_mps >= NSNT_REF_MIN_SPEED_MPS)) {
         return NSNT_ERR_REF_SPEED_ZERO;
     }
-    theta_rad = atan2f(p.dy_mps, p.dx_mps);
+    inv_speed2 = 1.0f / speed2;         /* the one division */
+    inv_speed = speed_mps * inv_speed2; /* |p'| / |p'|^2 */
+    heading_sc->cosine = p.dx_mps * inv_speed;
+    heading_sc->sine = p.dy_mps * inv_speed;
+    theta_rad = nsnt_atan2f(p.dy_mps, p.dx_mps);
     if (gen->cfg.direction == NSNT_DIR_BACKWARD) {
         theta_rad += NSNT_PI_F; /* the body faces against the direction of travel */
+        heading_sc->cosine = -heading_sc->cosine;
+        heading_sc->sine = -heading_sc->sine;
     }
     /* atan2 wraps; the outer loop needs a continuous heading (Phi^S is not
      * 2pi-periodic in e_theta), so continue from the previous sample. */
@@ -225,6 +251,6 @@ static nsnt_status_t sample_point(nsnt_ref_gen_t *gen, const nsnt_path_point_t *
     out->pose.x_m = p.x_m;
     out->pose.y_m = p.y_m;
     out->u.v_mps = (gen->cfg.direction == NSNT_DIR_BACKWARD) ? -speed_mps : speed_mps;
-    out->u.omega_radps = (p.dx_mps * p.ddy_mps2 - p.dy_mps * p.ddx_mps2) / speed2;
+    out->u.omega_radps = (p.dx_mps * p.ddy_mps2 - p.dy_mps * p.ddx_mps2) * inv_speed2;
     return NSNT_OK;
 }

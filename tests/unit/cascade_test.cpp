@@ -38,6 +38,47 @@ nsnt_twist_t closed_inner_loop(const nsnt_chain_t &truth, const nsnt_chain_t &mo
     return u[truth.n_trailers];
 }
 
+TEST(Cascade, PreparedCascadeAndPropagationMatchThePaperMatricesInDouble)
+{
+    // The prepared forms (constants at init, the joints' sine and cosine
+    // given) against J_i and J_i^-1 of eq. (3)-(4) written out in double,
+    // and Theorem 1 through both: propagating the cascade's u_0 gives phi.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> angle(-1.2f, 1.2f);
+    for (int trial = 0; trial < 200; ++trial) {
+        // Up to six trailers with L/|Lh| <= 2.5: an inverse product below
+        // 250, so that float rounding stays far below the tolerances.
+        const uint16_t n = static_cast<uint16_t>(1 + trial % 6);
+        const nsnt_chain_t c = nsnt_test::random_chain(rng, n, (trial % 2) ? 1.0f : -1.0f, 0.4f, 0.9f);
+        float beta[NSNT_MAX_TRAILERS];
+        nsnt_sincos_t sc[NSNT_MAX_TRAILERS];
+        for (uint16_t i = 0; i < n; ++i) {
+            beta[i] = angle(rng);
+        }
+        nsnt_sincosf_array(beta, sc, n);
+        nsnt_chain_coeffs_t k;
+        nsnt_chain_coeffs_init(&c, &k);
+        const nsnt_twist_t phi{0.3f, -0.2f};
+        nsnt_twist_t u[NSNT_MAX_TRAILERS + 1];
+        nsnt_cascade_chain_sc(&k, sc, phi, u);
+        double w = phi.omega_radps, v = phi.v_mps;
+        for (uint16_t i = n; i > 0; --i) {
+            const double L = c.L_m[i - 1], Lh = c.Lh_m[i - 1], b = beta[i - 1];
+            const double w_prev = -(L / Lh) * std::cos(b) * w + std::sin(b) / Lh * v;
+            const double v_prev = L * std::sin(b) * w + std::cos(b) * v;
+            w = w_prev;
+            v = v_prev;
+            const double scale = 1.0 + std::fabs(w) + std::fabs(v);
+            ASSERT_NEAR(u[i - 1].omega_radps, w, 2e-5 * scale) << "trial " << trial << " joint " << i;
+            ASSERT_NEAR(u[i - 1].v_mps, v, 2e-5 * scale) << "trial " << trial << " joint " << i;
+        }
+        nsnt_twist_t down[NSNT_MAX_TRAILERS + 1];
+        nsnt_chain_propagate_sc(&k, sc, u[0], down);
+        EXPECT_NEAR(down[n].omega_radps, phi.omega_radps, 1e-4) << "trial " << trial;
+        EXPECT_NEAR(down[n].v_mps, phi.v_mps, 1e-4) << "trial " << trial;
+    }
+}
+
 TEST(Cascade, ExactModelGivesUNEqualPhiThroughRandomChainsUpToTheMaximum)
 {
     std::mt19937 rng(3);

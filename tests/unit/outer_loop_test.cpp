@@ -70,6 +70,37 @@ TEST(OuterLoop, SamsonMatchesThePaperFormulaAtAnOffReferencePoint)
     EXPECT_NEAR(phi.v_mps, v, 1e-6);
 }
 
+TEST(OuterLoop, GivenTheReferenceHeadingsSineAndCosineEachLawMatchesThePaperFormula)
+{
+    // The laws take sin/cos(e_theta) from those of theta_Nr and theta_N
+    // (the difference formulas); written out here in double directly.
+    const double wr = 0.07, vr = -0.05, thr = 2.9, xr = 0.1, yr = 0.2, th = 2.5, x = 0.12, y = 0.17;
+    const double et = thr - th, ex = xr - x, ey = yr - y;
+    const double e2 = ex * std::cos(th) + ey * std::sin(th);
+    const double e3 = -ex * std::sin(th) + ey * std::cos(th);
+    nsnt_ref_sample_t ref{};
+    ref.pose = {2.9f, 0.1f, 0.2f};
+    ref.u = {0.07f, -0.05f};
+    const nsnt_pose_t q{2.5f, 0.12f, 0.17f};
+    const nsnt_sincos_t ref_sc{static_cast<float>(std::sin(thr)), static_cast<float>(std::cos(thr))};
+
+    const nsnt_outer_loop_cfg_t s = samson_cfg();
+    const double k = 2 * 1.0 * std::sqrt(wr * wr + 90.0 * vr * vr);
+    const nsnt_twist_t phi_s = nsnt_outer_loop_sc(&s, &ref, ref_sc, &q);
+    EXPECT_NEAR(phi_s.omega_radps, wr + 90.0 * vr * e3 * std::sin(et) / et + k * et, 1e-6);
+    EXPECT_NEAR(phi_s.v_mps, vr * std::cos(et) + k * e2, 1e-6);
+
+    const nsnt_outer_loop_cfg_t kc = kanayama_cfg();
+    const nsnt_twist_t phi_k = nsnt_outer_loop_sc(&kc, &ref, ref_sc, &q);
+    EXPECT_NEAR(phi_k.omega_radps, wr + vr * 200.0 * e3 + std::fabs(vr) * 20.0 * std::sin(et), 1e-6);
+    EXPECT_NEAR(phi_k.v_mps, vr * std::cos(et) + 3.0 * e2, 1e-6);
+
+    // The entry that reduces theta_Nr itself gives the same command.
+    const nsnt_twist_t again = nsnt_outer_loop(&kc, &ref, &q);
+    EXPECT_NEAR(again.omega_radps, phi_k.omega_radps, 1e-6);
+    EXPECT_NEAR(again.v_mps, phi_k.v_mps, 1e-6);
+}
+
 // Drives a unicycle (eq. 2) with u = Phi along a circle reference and returns
 // the final position error [m]; RK4 in double, Phi held per 10 ms period.
 double unicycle_closed_loop(const nsnt_outer_loop_cfg_t &cfg, double v_r, double t_end_s)

@@ -110,6 +110,28 @@ TEST(Reference, BackwardFacesAgainstTheDirectionOfTravel)
     EXPECT_NEAR(std::remainder(s.pose.theta_rad - (0.5 + M_PI), 2 * M_PI), 0.0, 1e-6);
 }
 
+TEST(Reference, TheSampledHeadingsSineAndCosineAreThoseOfThetaNr)
+{
+    // Forward and backward, over a whole EA period: the pair comes from the
+    // path's unit tangent (no reduction), and must be that of theta_Nr.
+    for (nsnt_direction_t dir : {NSNT_DIR_FORWARD, NSNT_DIR_BACKWARD}) {
+        nsnt_ref_cfg_t c = kEA;
+        c.direction = dir;
+        nsnt_ref_gen_t gen;
+        ASSERT_EQ(nsnt_ref_init(&gen, &c), NSNT_OK);
+        ASSERT_EQ(nsnt_ref_set_rate(&gen, 100.0f), NSNT_OK);
+        double worst = 0.0;
+        for (uint32_t k = 0; k < 12600u; k += 7u) {
+            nsnt_ref_sample_t s{};
+            nsnt_sincos_t sc{};
+            ASSERT_EQ(nsnt_ref_sample_step_sc(&gen, k, &s, &sc), NSNT_OK);
+            const double th = s.pose.theta_rad;
+            worst = std::max({worst, std::fabs(sc.sine - std::sin(th)), std::fabs(sc.cosine - std::cos(th))});
+        }
+        EXPECT_LT(worst, 1e-6) << "direction " << static_cast<int>(dir);
+    }
+}
+
 TEST(Reference, VanishingSpeedIsConditionC2Error)
 {
     // wx = wy and px = py: the point runs back and forth along a segment and

@@ -27,6 +27,31 @@ TEST(VelocityScaling, WheelsAndTwistAreInverses)
     EXPECT_NEAR(back.v_mps, u.v_mps, 1e-6);
 }
 
+TEST(VelocityScaling, ThePreparedBlockMatchesTheDefinitionInDouble)
+{
+    // s = max(1, |w_R| / w_m, |w_L| / w_m), u0s = u0 / s, with the
+    // reciprocals taken once at init (nsnt_tractor_coeffs_init).
+    nsnt_tractor_coeffs_t k;
+    nsnt_tractor_coeffs_init(&kTractor, &k);
+    for (const nsnt_twist_t u : {nsnt_twist_t{0.7f, -0.3f}, nsnt_twist_t{4.0f, 0.2f}, nsnt_twist_t{-0.1f, 0.9f}}) {
+        const double wr = (u.v_mps + u.omega_radps * 0.15) / 0.05;
+        const double wl = (u.v_mps - u.omega_radps * 0.15) / 0.05;
+        const double s = std::fmax(1.0, std::fmax(std::fabs(wr), std::fabs(wl)) / 10.0);
+        const nsnt_scaled_command_t c = nsnt_velocity_scale_k(&k, u);
+        EXPECT_NEAR(c.scale, s, 1e-5 * s);
+        EXPECT_NEAR(c.u0s.omega_radps, u.omega_radps / s, 1e-6);
+        EXPECT_NEAR(c.u0s.v_mps, u.v_mps / s, 1e-6);
+        EXPECT_NEAR(c.wheels.right_radps, wr / s, 1e-5);
+        EXPECT_NEAR(c.wheels.left_radps, wl / s, 1e-5);
+        const nsnt_twist_t back = nsnt_twist_from_wheels_k(&k, c.wheels);
+        EXPECT_NEAR(back.omega_radps, c.u0s.omega_radps, 1e-6);
+        EXPECT_NEAR(back.v_mps, c.u0s.v_mps, 1e-6);
+    }
+    const nsnt_tractor_t unlimited{0.05f, 0.3f, 0.0f};
+    nsnt_tractor_coeffs_init(&unlimited, &k);
+    EXPECT_FLOAT_EQ(nsnt_velocity_scale_k(&k, nsnt_twist_t{40.0f, 9.0f}).scale, 1.0f) << "omega_m = 0: no scaling";
+}
+
 TEST(VelocityScaling, KeepsEverySegmentsCurvatureAndNeverExceedsTheWheelLimit)
 {
     std::mt19937 rng(6);

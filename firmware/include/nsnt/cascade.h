@@ -4,6 +4,8 @@
 #ifndef NSNT_CASCADE_H
 #define NSNT_CASCADE_H
 
+#include "nsnt/kinematics.h"
+#include "nsnt/trig.h"
 #include "nsnt/types.h"
 #include "nsnt/vehicle.h"
 
@@ -24,6 +26,11 @@ nsnt_twist_t nsnt_cascade(const nsnt_chain_t *model, const float *beta_rad, nsnt
  * entries). Every u_i is linear in u_0, so under a scaled command u_0/s the
  * segments move at u_out[i]/s: the jackknife monitor needs no second pass. */
 void nsnt_cascade_chain(const nsnt_chain_t *model, const float *beta_rad, nsnt_twist_t phi, nsnt_twist_t *u_out);
+
+/* nsnt_cascade_chain with the model's constants k (nsnt_chain_coeffs_init)
+ * and the sine and cosine of each joint angle, beta_sc[i-1] for joint i. */
+void nsnt_cascade_chain_sc(const nsnt_chain_coeffs_t *k, const nsnt_sincos_t *beta_sc, nsnt_twist_t phi,
+                           nsnt_twist_t *u_out);
 
 #ifdef __cplusplus
 }

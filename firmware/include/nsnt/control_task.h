@@ -85,6 +85,7 @@ typedef enum {
 
 typedef struct {
     nsnt_controller_cfg_t cfg;
+    nsnt_controller_coeffs_t coeffs; /* constants of cfg (model, tractor), derived at init */
     nsnt_ref_gen_t ref_gen;
     float dt_s;                 /* 1 / rate [s] */
     uint32_t step;              /* index of the next period */

@@ -9,12 +9,15 @@
 
 #include <stdint.h>
 
+#include "nsnt/kinematics.h"
 #include "nsnt/outer_loop.h"
 #include "nsnt/reference.h"
 #include "nsnt/status.h"
 #include "nsnt/telemetry.h"
+#include "nsnt/trig.h"
 #include "nsnt/types.h"
 #include "nsnt/vehicle.h"
+#include "nsnt/velocity_scaling.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -38,6 +41,17 @@ typedef struct {
  * and joint limits (NSNT_ERR_JOINT_LIMIT_CFG naming the trailer); warnings
  * of all parts are or-ed together. */
 nsnt_check_t nsnt_controller_cfg_check(const nsnt_controller_cfg_t *cfg);
+
+/* The constants a period of the controller uses, derived once from its
+ * configuration (nsnt_controller_coeffs_init): the model's ratios of
+ * J^_i^-1 and the tractor's reciprocals. */
+typedef struct {
+    nsnt_chain_coeffs_t model;
+    nsnt_tractor_coeffs_t tractor;
+} nsnt_controller_coeffs_t;
+
+/* Fills k from a configuration that passed nsnt_controller_cfg_check. */
+void nsnt_controller_coeffs_init(const nsnt_controller_cfg_t *cfg, nsnt_controller_coeffs_t *k);
 
 /* What one control period measures. */
 typedef struct {
@@ -65,6 +79,14 @@ nsnt_status_t nsnt_controller_compute(const nsnt_controller_cfg_t *cfg, nsnt_ref
  * its precision over any run time. What the control task calls. */
 nsnt_status_t nsnt_controller_compute_step(const nsnt_controller_cfg_t *cfg, nsnt_ref_gen_t *gen, uint32_t step,
                                            const nsnt_controller_input_t *in, nsnt_telemetry_t *tm);
+
+/* nsnt_controller_compute_step with the constants k of cfg
+ * (nsnt_controller_coeffs_init) and the sine and cosine of each measured
+ * joint angle, beta_sc[i-1] for in->beta_rad[i-1], computed once per period
+ * and shared with the predictor. */
+nsnt_status_t nsnt_controller_compute_step_sc(const nsnt_controller_cfg_t *cfg, const nsnt_controller_coeffs_t *k,
+                                              nsnt_ref_gen_t *gen, uint32_t step, const nsnt_controller_input_t *in,
+                                              const nsnt_sincos_t *beta_sc, nsnt_telemetry_t *tm);
 
 #ifdef __cplusplus
 }

@@ -9,6 +9,7 @@
 #define NSNT_OUTER_LOOP_H
 
 #include "nsnt/status.h"
+#include "nsnt/trig.h"
 #include "nsnt/types.h"
 
 #ifdef __cplusplus
@@ -51,6 +52,12 @@ nsnt_guidance_error_t nsnt_guidance_error(const nsnt_pose_t *q_Nr, const nsnt_po
 
 /* Returns Phi(e_N, t) of the configured law for reference ref and measured q_N. */
 nsnt_twist_t nsnt_outer_loop(const nsnt_outer_loop_cfg_t *cfg, const nsnt_ref_sample_t *ref, const nsnt_pose_t *q_N);
+
+/* nsnt_outer_loop given the sine and cosine of the reference heading
+ * theta_Nr (nsnt_ref_sample_sc gives them): the law then reduces one angle,
+ * the heading of q_N, and takes those of e_theta from the two pairs. */
+nsnt_twist_t nsnt_outer_loop_sc(const nsnt_outer_loop_cfg_t *cfg, const nsnt_ref_sample_t *ref,
+                                nsnt_sincos_t ref_heading_sc, const nsnt_pose_t *q_N);
 
 /* Returns Phi^S (Sec. VI). */
 nsnt_twist_t nsnt_phi_samson(const nsnt_samson_gains_t *gains, const nsnt_ref_sample_t *ref, const nsnt_pose_t *q_N);

@@ -21,7 +21,9 @@
 
 #include <stdint.h>
 
+#include "nsnt/kinematics.h"
 #include "nsnt/status.h"
+#include "nsnt/trig.h"
 #include "nsnt/types.h"
 #include "nsnt/vehicle.h"
 #include "nsnt/velocity_scaling.h"
@@ -68,6 +70,8 @@ typedef struct {
 
 typedef struct {
     nsnt_estimator_cfg_t cfg;
+    nsnt_chain_coeffs_t chain_k;                   /* constants of cfg.chain, derived at init */
+    nsnt_tractor_coeffs_t tractor_k;               /* constants of cfg.tractor, derived at init */
     nsnt_stamped_pose_t history[NSNT_EST_HISTORY]; /* ring of predicted (and corrected) poses */
     uint16_t newest;                               /* index of the newest entry (the current estimate) */
     uint16_t count;                                /* entries in use */
@@ -84,7 +88,9 @@ typedef struct {
  * timeout, and the chain/tractor checks otherwise. */
 nsnt_check_t nsnt_estimator_check(const nsnt_estimator_cfg_t *cfg);
 
-/* Resets the estimator at time t_us, with no fix yet. */
+/* Resets the estimator at time t_us, with no fix yet, and derives the
+ * constants of its chain and tractor (a later change of est->cfg.chain or
+ * est->cfg.tractor needs a new init). */
 void nsnt_estimator_init(nsnt_estimator_t *est, const nsnt_estimator_cfg_t *cfg, uint32_t t_us);
 
 /* Advances the estimate to t_us with the wheel speeds measured over the
@@ -97,6 +103,12 @@ void nsnt_estimator_init(nsnt_estimator_t *est, const nsnt_estimator_cfg_t *cfg,
  * sample (NSNT_FUSE_FIRST_FIX) and this returns NSNT_ERR_ESTIMATE_NONFINITE. */
 nsnt_status_t nsnt_estimator_predict(nsnt_estimator_t *est, uint32_t t_us, nsnt_wheel_speeds_t wheels,
                                      const float *beta_rad);
+
+/* nsnt_estimator_predict given the sine and cosine of each joint angle,
+ * beta_sc[i-1] for beta_rad[i-1], computed once per period and shared with
+ * the controller's cascade. */
+nsnt_status_t nsnt_estimator_predict_sc(nsnt_estimator_t *est, uint32_t t_us, nsnt_wheel_speeds_t wheels,
+                                        const float *beta_rad, const nsnt_sincos_t *beta_sc);
 
 /* Fuses one camera pose z taken at capture_us (see the header comment). */
 nsnt_fuse_result_t nsnt_estimator_fuse(nsnt_estimator_t *est, const nsnt_pose_t *z, uint32_t capture_us);

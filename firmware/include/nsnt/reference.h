@@ -13,6 +13,7 @@
 #include <stdint.h>
 
 #include "nsnt/status.h"
+#include "nsnt/trig.h"
 #include "nsnt/types.h"
 
 #ifdef __cplusplus
@@ -116,6 +117,15 @@ int32_t nsnt_ref_rebase_heading(nsnt_ref_gen_t *gen);
  * previous sample, so successive calls must differ by less than pi in
  * heading (at 100 Hz: |omega_Nr| < 314 rad/s). */
 nsnt_status_t nsnt_ref_sample(nsnt_ref_gen_t *gen, float t_s, nsnt_ref_sample_t *out);
+
+/* nsnt_ref_sample, also writing the sine and cosine of theta_Nr to
+ * heading_sc (from the path's unit tangent, no reduction) on NSNT_OK. */
+nsnt_status_t nsnt_ref_sample_sc(nsnt_ref_gen_t *gen, float t_s, nsnt_ref_sample_t *out, nsnt_sincos_t *heading_sc);
+
+/* nsnt_ref_sample_step, also writing the sine and cosine of theta_Nr to
+ * heading_sc on NSNT_OK. */
+nsnt_status_t nsnt_ref_sample_step_sc(nsnt_ref_gen_t *gen, uint32_t step, nsnt_ref_sample_t *out,
+                                      nsnt_sincos_t *heading_sc);
 
 #ifdef __cplusplus
 }
