@@ -1,4 +1,4 @@
-# The portable control core: C99, float only, static storage, no I/O.
+# The portable control core: C99, float and its fixed-point twin, static storage, no I/O.
 # nsnt_core holds the pure modules and declares the HAL interface
 # (include/nsnt/hal.h); nsnt_task is the 100 Hz task, the one caller of that
 # interface, and needs one HAL backend (hal/) at link time.
@@ -14,7 +14,17 @@ add_library(nsnt_core STATIC
   src/controller.c
   src/wheel_pi.c
   src/fast_loop.c
-  src/pose_estimator.c)
+  src/pose_estimator.c
+  # the fixed-point twin (docs/fixed-point.md)
+  src/fixed/qmath.c
+  src/fixed/kinematics_q.c
+  src/fixed/cascade_q.c
+  src/fixed/outer_loop_q.c
+  src/fixed/velocity_scaling_q.c
+  src/fixed/reference_q.c
+  src/fixed/controller_q.c
+  src/fixed/pose_estimator_q.c
+  src/fixed/wheel_pi_q.c)
 target_include_directories(nsnt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nsnt_core PUBLIC m)
 nsnt_firmware_warnings(nsnt_core)

@@ -58,6 +58,12 @@ const char *nsnt_status_str(nsnt_status_t status)
         return "a joint angle reached its joint limit: controlled stop";
     case NSNT_ERR_NO_WHEEL_LIMIT:
         return "a vehicle needs max_wheel_speed > 0 (0, no limit, is for the ideal SIL only)";
+    case NSNT_ERR_Q_RANGE:
+        return "a configuration value does not fit the fixed-point core's formats (docs/fixed-point.md)";
+    case NSNT_ERR_Q_SATURATED:
+        return "a fixed-point stage saturated: the command is zero";
+    case NSNT_ERR_CORE_UNAVAILABLE:
+        return "the numeric core asked for is not built into this firmware";
     case NSNT_STATUS_COUNT:
         break;
     }

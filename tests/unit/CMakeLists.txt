@@ -33,3 +33,8 @@ target_compile_definitions(fast_loop_test PRIVATE NSNT_ARCHITECTURE_MD="${NSNT_S
 # The fault policy on the host backend, with the task that raises the core's faults.
 nsnt_unit_test(fault_policy_host_test fault_policy_host_test.cpp)
 target_link_libraries(fault_policy_host_test PRIVATE nsnt_task nsnt_hal_host)
+
+# The fixed-point twin: its arithmetic, and every kernel against double
+# precision beside the float core (one test body, a bound per format).
+nsnt_unit_test(qmath_q_test qmath_q_test.cpp)
+nsnt_unit_test(kernels_q_test kernels_q_test.cpp)

@@ -14,7 +14,11 @@ TEST(Status, CodesKeepTheirNumbers)
     EXPECT_EQ(static_cast<int>(NSNT_ERR_WHEEL_PI), 18);
     EXPECT_EQ(static_cast<int>(NSNT_ERR_ESTIMATOR), 19);
     EXPECT_EQ(static_cast<int>(NSNT_ERR_STOP_RAMP), 20);
-    EXPECT_EQ(static_cast<int>(NSNT_STATUS_COUNT), 27);
+    EXPECT_EQ(static_cast<int>(NSNT_ERR_NO_WHEEL_LIMIT), 26);
+    EXPECT_EQ(static_cast<int>(NSNT_ERR_Q_RANGE), 27);
+    EXPECT_EQ(static_cast<int>(NSNT_ERR_Q_SATURATED), 28);
+    EXPECT_EQ(static_cast<int>(NSNT_ERR_CORE_UNAVAILABLE), 29);
+    EXPECT_EQ(static_cast<int>(NSNT_STATUS_COUNT), 30);
 }
 
 TEST(Status, EveryCodeHasItsOwnText)

@@ -22,6 +22,20 @@
 #define NSNT_REF_MIN_SPEED_MPS 1.0e-4f
 #endif
 
+/* Which numeric cores the firmware contains (docs/fixed-point.md): the
+ * float core, its fixed-point twin for parts without an FPU, or both (the
+ * SIL, which chooses per task: nsnt_control_task_use_core). */
+#ifndef NSNT_WITH_FLOAT_CORE
+#define NSNT_WITH_FLOAT_CORE 1
+#endif
+#ifndef NSNT_WITH_FIXED_CORE
+#define NSNT_WITH_FIXED_CORE 1
+#endif
+
+#if !NSNT_WITH_FLOAT_CORE && !NSNT_WITH_FIXED_CORE
+#error "at least one of NSNT_WITH_FLOAT_CORE and NSNT_WITH_FIXED_CORE must be 1"
+#endif
+
 #if NSNT_MAX_TRAILERS < 1
 #error "NSNT_MAX_TRAILERS must be at least 1"
 #endif

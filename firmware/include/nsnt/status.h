@@ -46,7 +46,10 @@ typedef enum {
     NSNT_ERR_JOINT_LIMIT_CFG = 24,    /* a joint limit is neither 0 (none) nor in (0, pi] */
     NSNT_ERR_JOINT_LIMIT = 25,        /* a joint angle reached its limit: controlled stop */
     NSNT_ERR_NO_WHEEL_LIMIT = 26,     /* a vehicle image needs a finite wheel speed limit omega_m > 0 */
-    NSNT_STATUS_COUNT = 27
+    NSNT_ERR_Q_RANGE = 27,            /* a configuration value the fixed core's formats cannot hold */
+    NSNT_ERR_Q_SATURATED = 28,        /* a fixed-point stage saturated: no usable command */
+    NSNT_ERR_CORE_UNAVAILABLE = 29,   /* the numeric core asked for is not built in (nsnt/config.h) */
+    NSNT_STATUS_COUNT = 30
 } nsnt_status_t;
 
 /* Warning bits (nsnt_check_t.warnings). */
