@@ -8,6 +8,234 @@
 #include "nsnt/hal.h"
 #include "nsnt/mathf.h"
 
+/* The numeric kernels the task calls, each dispatched to the core the task
+ * runs (nsnt_control_task_use_core); everything around them is one code
+ * path. The fixed core's inputs and outputs cross the float boundary here. */
+
+#if NSNT_WITH_FIXED_CORE
+static int16_t fixed_core(const nsnt_control_task_t *task)
+{
+    return (int16_t)(task->core == NSNT_CORE_FIXED);
+}
+#endif
+
+/* Predicts the estimate to now_us with the wheel speeds and joint angles read. */
+static nsnt_status_t kernel_predict(nsnt_control_task_t *task, uint32_t now_us, nsnt_wheel_speeds_t wheels,
+                                    const float *beta_rad)
+{
+#if NSNT_WITH_FIXED_CORE
+    if (fixed_core(task)) {
+        const uint16_t n = task->cfg.model.n_trailers;
+        nsnt_q24_t beta_q[NSNT_MAX_TRAILERS];
+        nsnt_wheel_speeds_q_t w;
+        uint16_t i;
+        int16_t finite = (int16_t)(nsnt_isfinite(wheels.right_radps) && nsnt_isfinite(wheels.left_radps));
+        for (i = 0u; i < n; ++i) {
+            finite = (int16_t)(finite && nsnt_isfinite(beta_rad[i]));
+            beta_q[i] = nsnt_q24_from_float(beta_rad[i]);
+        }
+        w.right_radps = nsnt_q16_from_float(wheels.right_radps);
+        w.left_radps = nsnt_q16_from_float(wheels.left_radps);
+        return nsnt_estimator_predict_q(&task->estimator_q, now_us, w, beta_q, finite);
+    }
+#endif
+    return nsnt_estimator_predict(&task->estimator, now_us, wheels, beta_rad);
+}
+
+static nsnt_fuse_result_t kernel_fuse(nsnt_control_task_t *task, const nsnt_pose_t *z, uint32_t capture_us)
+{
+#if NSNT_WITH_FIXED_CORE
+    if (fixed_core(task)) {
+        const nsnt_pose_q_t zq = nsnt_pose_to_q(z);
+        const int16_t finite = (int16_t)(nsnt_isfinite(z->theta_rad) && nsnt_isfinite(z->x_m) && nsnt_isfinite(z->y_m));
+        return nsnt_estimator_fuse_q(&task->estimator_q, &zq, capture_us, finite);
+    }
+#endif
+    return nsnt_estimator_fuse(&task->estimator, z, capture_us);
+}
+
+/* Brings the estimate's heading within pi of the reference's at the task's
+ * period (a sample of the same instant the controller samples). */
+static void kernel_align_to_reference(nsnt_control_task_t *task)
+{
+#if NSNT_WITH_FIXED_CORE
+    if (fixed_core(task)) {
+        nsnt_ref_sample_q_t ref;
+        if (nsnt_ref_sample_step_q(&task->ref_gen_q, task->step, &ref) == NSNT_OK) {
+            nsnt_estimator_align_heading_q(&task->estimator_q, ref.pose.theta_rad);
+        }
+        return;
+    }
+#endif
+    {
+        nsnt_ref_sample_t ref;
+        if (nsnt_ref_sample_step(&task->ref_gen, task->step, &ref) == NSNT_OK) {
+            nsnt_estimator_align_heading(&task->estimator, ref.pose.theta_rad);
+        }
+    }
+}
+
+static nsnt_pose_t kernel_pose(const nsnt_control_task_t *task)
+{
+#if NSNT_WITH_FIXED_CORE
+    if (fixed_core(task)) {
+        const nsnt_pose_q_t p = nsnt_estimator_pose_q(&task->estimator_q);
+        return nsnt_pose_from_q(&p);
+    }
+#endif
+    return nsnt_estimator_pose(&task->estimator);
+}
+
+static int16_t kernel_has_fix(const nsnt_control_task_t *task)
+{
+#if NSNT_WITH_FIXED_CORE
+    if (fixed_core(task)) {
+        return nsnt_estimator_has_fix_q(&task->estimator_q);
+    }
+#endif
+    return nsnt_estimator_has_fix(&task->estimator);
+}
+
+static int16_t kernel_silent(const nsnt_control_task_t *task, uint32_t now_us)
+{
+#if NSNT_WITH_FIXED_CORE
+    if (fixed_core(task)) {
+        return nsnt_estimator_silent_q(&task->estimator_q, now_us);
+    }
+#endif
+    return nsnt_estimator_silent(&task->estimator, now_us);
+}
+
+static void kernel_rebase(nsnt_control_task_t *task, uint32_t newest_us)
+{
+#if NSNT_WITH_FIXED_CORE
+    if (fixed_core(task)) {
+        nsnt_estimator_rebase_q(&task->estimator_q, newest_us);
+        return;
+    }
+#endif
+    nsnt_estimator_rebase(&task->estimator, newest_us);
+}
+
+/* Writes the estimator's camera counters into the telemetry record. */
+static void kernel_camera_counts(const nsnt_control_task_t *task, nsnt_telemetry_t *tm)
+{
+#if NSNT_WITH_FIXED_CORE
+    if (fixed_core(task)) {
+        tm->camera_accepted = task->estimator_q.accepted;
+        tm->camera_rejected = task->estimator_q.rejected;
+        return;
+    }
+#endif
+    tm->camera_accepted = task->estimator.accepted;
+    tm->camera_rejected = task->estimator.rejected;
+}
+
+/* Takes whole turns off the reference heading past its window, and as many
+ * off the estimate's; returns the turns. */
+static int32_t kernel_rebase_heading(nsnt_control_task_t *task)
+{
+    int32_t turns;
+#if NSNT_WITH_FIXED_CORE
+    if (fixed_core(task)) {
+        turns = nsnt_ref_rebase_heading_q(&task->ref_gen_q);
+        if (turns != 0 && task->use_estimator) {
+            const nsnt_q24_t theta_rad = nsnt_estimator_pose_q(&task->estimator_q).theta_rad;
+            nsnt_estimator_align_heading_q(&task->estimator_q,
+                                           nsnt_q_sat((int64_t)theta_rad - (int64_t)turns * NSNT_Q24_TWO_PI));
+        }
+        return turns;
+    }
+#endif
+    turns = nsnt_ref_rebase_heading(&task->ref_gen);
+    if (turns != 0 && task->use_estimator) {
+        const float theta_rad = nsnt_estimator_pose(&task->estimator).theta_rad;
+        nsnt_estimator_align_heading(&task->estimator, theta_rad - (float)turns * NSNT_TWO_PI_F);
+    }
+    return turns;
+}
+
+/* One period of the control law into tm. The fixed core takes the
+ * estimate's own pose (no float round trip) when the estimator supplies it. */
+static nsnt_status_t kernel_compute(nsnt_control_task_t *task, const nsnt_controller_input_t *in, int16_t inputs_ok,
+                                    nsnt_telemetry_t *tm)
+{
+#if NSNT_WITH_FIXED_CORE
+    if (fixed_core(task)) {
+        const uint16_t n = task->cfg.model.n_trailers;
+        nsnt_controller_input_q_t in_q;
+        nsnt_controller_out_q_t out;
+        nsnt_controller_input_to_q(n, in->beta_rad, &in->q_N, &in_q);
+        if (task->use_estimator && inputs_ok) {
+            in_q.q_N = nsnt_estimator_pose_q(&task->estimator_q);
+        }
+        (void)nsnt_controller_compute_step_q(&task->cfg_q, &task->ref_gen_q, task->step, &in_q, &out);
+        nsnt_controller_out_q_to_telemetry(&out, task->step, 1.0f / task->cfg.rate_hz, n, in->beta_rad, &in_q.q_N,
+                                           tm);
+        if (!in_q.finite) {
+            tm->q_N = in->q_N; /* the reading as it was: missing or not finite */
+        }
+        return out.status;
+    }
+#endif
+    (void)inputs_ok;
+    return nsnt_controller_compute_step(&task->cfg, &task->ref_gen, task->step, in, tm);
+}
+
+#if NSNT_WITH_FIXED_CORE
+/* Forms the fixed core's configuration, reference and (when used)
+ * estimator from the task's float ones, the estimator started at now_us.
+ * Changes nothing unless all of them convert. */
+static nsnt_check_t fixed_core_setup(nsnt_control_task_t *task)
+{
+    static nsnt_controller_cfg_q_t cfg_q;
+    static nsnt_ref_gen_q_t gen_q;
+    static nsnt_estimator_cfg_q_t est_q;
+    nsnt_check_t check = nsnt_controller_cfg_to_q(&task->cfg, &cfg_q);
+    if (check.status == NSNT_OK) {
+        check = nsnt_ref_gen_to_q(&task->ref_gen, &gen_q);
+    }
+    if (check.status == NSNT_OK && task->use_estimator) {
+        check = nsnt_estimator_cfg_to_q(&task->estimator.cfg, &est_q);
+    }
+    if (check.status != NSNT_OK) {
+        return check;
+    }
+    task->cfg_q = cfg_q;
+    task->ref_gen_q = gen_q;
+    if (task->use_estimator) {
+        nsnt_estimator_init_q(&task->estimator_q, &est_q, nsnt_hal_time_us());
+    }
+    return check;
+}
+#endif
+
+nsnt_check_t nsnt_control_task_use_core(nsnt_control_task_t *task, nsnt_core_t core)
+{
+    if (task == NULL) {
+        return nsnt_check_make(NSNT_ERR_NULL, 0u, NSNT_WARN_NONE);
+    }
+    if (!task->initialised) {
+        return nsnt_check_make(NSNT_ERR_NOT_INITIALISED, 0u, NSNT_WARN_NONE);
+    }
+#if NSNT_WITH_FLOAT_CORE
+    if (core == NSNT_CORE_FLOAT) {
+        task->core = NSNT_CORE_FLOAT;
+        return nsnt_check_make(NSNT_OK, 0u, NSNT_WARN_NONE);
+    }
+#endif
+#if NSNT_WITH_FIXED_CORE
+    if (core == NSNT_CORE_FIXED) {
+        const nsnt_check_t check = fixed_core_setup(task);
+        if (check.status == NSNT_OK) {
+            task->core = NSNT_CORE_FIXED;
+        }
+        return check;
+    }
+#endif
+    return nsnt_check_make(NSNT_ERR_CORE_UNAVAILABLE, 0u, NSNT_WARN_NONE);
+}
+
 nsnt_check_t nsnt_control_task_init(nsnt_control_task_t *task, const nsnt_controller_cfg_t *cfg)
 {
     static const nsnt_control_task_t zero_state; /* uninitialised, counters at 0, no stop ramp */
@@ -28,6 +256,17 @@ nsnt_check_t nsnt_control_task_init(nsnt_control_task_t *task, const nsnt_contro
     (void)nsnt_ref_init(&task->ref_gen, &task->cfg.reference); /* already checked above */
     (void)nsnt_ref_set_rate(&task->ref_gen, c.rate_hz);
     task->initialised = 1;
+    task->core = NSNT_CORE_FLOAT;
+#if !NSNT_WITH_FLOAT_CORE
+    {
+        /* The fixed core alone: the configuration must convert. */
+        const nsnt_check_t fixed = nsnt_control_task_use_core(task, NSNT_CORE_FIXED);
+        if (fixed.status != NSNT_OK) {
+            task->initialised = 0;
+            return nsnt_check_make(fixed.status, fixed.trailer_index, check.warnings);
+        }
+    }
+#endif
     return check;
 }
 
@@ -55,6 +294,16 @@ nsnt_check_t nsnt_control_task_use_estimator(nsnt_control_task_t *task, const ns
         /* Each step counts at least one period of silence, whatever the clock says. */
         nsnt_estimator_cfg_t own = *cfg;
         own.period_us = task->period_us;
+#if NSNT_WITH_FIXED_CORE
+        if (fixed_core(task)) {
+            static nsnt_estimator_cfg_q_t own_q;
+            const nsnt_check_t fixed = nsnt_estimator_cfg_to_q(&own, &own_q);
+            if (fixed.status != NSNT_OK) {
+                return nsnt_check_make(fixed.status, fixed.trailer_index, check.warnings);
+            }
+            nsnt_estimator_init_q(&task->estimator_q, &own_q, nsnt_hal_time_us());
+        }
+#endif
         nsnt_estimator_init(&task->estimator, &own, nsnt_hal_time_us());
     }
     task->stop_ramp_s = stop_ramp_s;
@@ -73,7 +322,6 @@ nsnt_check_t nsnt_control_task_use_estimator(nsnt_control_task_t *task, const ns
 static nsnt_status_t estimate_pose(nsnt_control_task_t *task, uint32_t now_us, const float *beta_rad,
                                    int16_t joint_angles_ok, nsnt_pose_t *q_N)
 {
-    nsnt_estimator_t *est = &task->estimator;
     nsnt_wheel_speeds_t wheels;
     nsnt_pose_t z;
     uint32_t capture_us;
@@ -85,9 +333,9 @@ static nsnt_status_t estimate_pose(nsnt_control_task_t *task, uint32_t now_us, c
         wheels.right_radps = NAN; /* the predictor keeps its pose and says so */
         wheels.left_radps = NAN;
     }
-    status = nsnt_estimator_predict(est, now_us, wheels, beta_rad);
+    status = kernel_predict(task, now_us, wheels, beta_rad);
     while (n < NSNT_CAMERA_SAMPLES_PER_PERIOD && nsnt_hal_read_camera_pose(&z, &capture_us) == NSNT_OK) {
-        const nsnt_fuse_result_t r = nsnt_estimator_fuse(est, &z, capture_us);
+        const nsnt_fuse_result_t r = kernel_fuse(task, &z, capture_us);
         if (r == NSNT_FUSE_ACCEPTED || r == NSNT_FUSE_FIRST_FIX) {
             ++fused;
         }
@@ -97,18 +345,14 @@ static nsnt_status_t estimate_pose(nsnt_control_task_t *task, uint32_t now_us, c
              * (not 2pi-periodic in e_theta) would turn a full circle.
              * Sampling the reference at this period here changes nothing
              * for the controller, which samples the same instant. */
-            nsnt_ref_sample_t ref;
-            if (nsnt_ref_sample_step(&task->ref_gen, task->step, &ref) == NSNT_OK) {
-                nsnt_estimator_align_heading(est, ref.pose.theta_rad);
-            }
+            kernel_align_to_reference(task);
         }
         ++n;
     }
     task->telemetry.camera_fused = fused;
-    task->telemetry.camera_accepted = est->accepted;
-    task->telemetry.camera_rejected = est->rejected;
-    *q_N = nsnt_estimator_pose(est);
-    if (status != NSNT_OK && nsnt_estimator_has_fix(est) && nsnt_estimator_silent(est, now_us) && !task->stopping) {
+    kernel_camera_counts(task, &task->telemetry);
+    *q_N = kernel_pose(task);
+    if (status != NSNT_OK && kernel_has_fix(task) && kernel_silent(task, now_us) && !task->stopping) {
         /* A sensor fault zeroes this period, but must not hide the camera's
          * silence: the stop starts at the timeout, so that the ramp has run
          * on when the readings come back, not begun at the full command. */
@@ -123,10 +367,10 @@ static nsnt_status_t estimate_pose(nsnt_control_task_t *task, uint32_t now_us, c
          * period's command is zero). */
         return status;
     }
-    if (!nsnt_estimator_has_fix(est)) {
+    if (!kernel_has_fix(task)) {
         return NSNT_ERR_NO_FIX;
     }
-    if (nsnt_estimator_silent(est, now_us)) {
+    if (kernel_silent(task, now_us)) {
         return NSNT_ERR_CAMERA_SILENT;
     }
     return status;
@@ -154,8 +398,7 @@ nsnt_status_t nsnt_control_task_rearm(nsnt_control_task_t *task)
      * the large error of a reference that ran on. The stop stays latched
      * (its ramp goes on, then holds zero) until a re-arm finds the camera
      * live again. */
-    if (task->use_estimator && nsnt_estimator_has_fix(&task->estimator) &&
-        nsnt_estimator_silent(&task->estimator, nsnt_hal_time_us())) {
+    if (task->use_estimator && kernel_has_fix(task) && kernel_silent(task, nsnt_hal_time_us())) {
         return NSNT_ERR_CAMERA_SILENT;
     }
     task->stopping = 0;
@@ -209,6 +452,15 @@ nsnt_tune_result_t nsnt_control_task_tune(nsnt_control_task_t *task, nsnt_tunabl
         if (nsnt_controller_cfg_check(&c).status != NSNT_OK) {
             return NSNT_TUNE_NOT_ADMISSIBLE;
         }
+#if NSNT_WITH_FIXED_CORE
+        if (fixed_core(task)) {
+            nsnt_outer_loop_q_t outer_q;
+            if (nsnt_outer_loop_to_q(&c.outer, &outer_q).status != NSNT_OK) {
+                return NSNT_TUNE_NOT_ADMISSIBLE; /* beyond the fixed core's formats */
+            }
+            task->cfg_q.outer = outer_q;
+        }
+#endif
         task->cfg = c;
         return NSNT_TUNE_APPLIED;
     }
@@ -230,6 +482,15 @@ nsnt_tune_result_t nsnt_control_task_tune(nsnt_control_task_t *task, nsnt_tunabl
         if (nsnt_estimator_check(&e).status != NSNT_OK) {
             return NSNT_TUNE_NOT_ADMISSIBLE;
         }
+#if NSNT_WITH_FIXED_CORE
+        if (fixed_core(task)) {
+            static nsnt_estimator_cfg_q_t e_q;
+            if (nsnt_estimator_cfg_to_q(&e, &e_q).status != NSNT_OK) {
+                return NSNT_TUNE_NOT_ADMISSIBLE;
+            }
+            task->estimator_q.cfg = e_q;
+        }
+#endif
         task->estimator.cfg = e; /* the estimator reads its configuration at every predict and fuse */
         return NSNT_TUNE_APPLIED;
     }
@@ -255,7 +516,7 @@ static int16_t clock_stepped(nsnt_control_task_t *task, uint32_t now_us)
         if (advanced_us < task->period_us - slack_us || advanced_us > task->period_us + slack_us) {
             stepped = 1;
             if (task->use_estimator) {
-                nsnt_estimator_rebase(&task->estimator, now_us - task->period_us);
+                kernel_rebase(task, now_us - task->period_us);
             }
         }
     }
@@ -277,17 +538,21 @@ static int16_t take_start(nsnt_control_task_t *task)
     const int32_t elapsed_us = nsnt_clock_elapsed(nsnt_hal_time_us(), task->start_at_us);
     const uint32_t step = elapsed_us > 0 ? periods_in(elapsed_us, task->dt_s) : 0u;
     if (task->clock == NSNT_TASK_CLOCK_WAITING) {
-        nsnt_ref_sample_t ref;
         /* The reference afresh: its heading continued from t = 0, not from
          * where the free-running one had turned to. */
         (void)nsnt_ref_init(&task->ref_gen, &task->cfg.reference); /* checked at init */
         (void)nsnt_ref_set_rate(&task->ref_gen, task->cfg.rate_hz);
+#if NSNT_WITH_FIXED_CORE
+        if (fixed_core(task)) {
+            (void)nsnt_ref_gen_to_q(&task->ref_gen, &task->ref_gen_q); /* converted at nsnt_control_task_use_core */
+        }
+#endif
         task->heading_turns = 0;
+        task->step = step;
         /* The estimate was aligned to the free-running reference's heading:
          * bring it within pi of the new one (whole turns, the same pose). */
-        if (task->use_estimator && nsnt_estimator_has_fix(&task->estimator) &&
-            nsnt_ref_sample_step(&task->ref_gen, step, &ref) == NSNT_OK) {
-            nsnt_estimator_align_heading(&task->estimator, ref.pose.theta_rad);
+        if (task->use_estimator && kernel_has_fix(task)) {
+            kernel_align_to_reference(task);
         }
     }
     task->step = step;
@@ -333,13 +598,9 @@ nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
     /* Long runs: whole turns off the reference heading, and as many off
      * every heading compared with it (the estimate now, the HAL's pose from
      * here on), so that no float heading grows with run time. */
-    turns = nsnt_ref_rebase_heading(&task->ref_gen);
+    turns = kernel_rebase_heading(task);
     if (turns != 0) {
         task->heading_turns += turns;
-        if (task->use_estimator) {
-            const float theta_rad = nsnt_estimator_pose(&task->estimator).theta_rad;
-            nsnt_estimator_align_heading(&task->estimator, theta_rad - (float)turns * NSNT_TWO_PI_F);
-        }
     }
 
     /* inputs_ok: the joint angles, the wheel speeds (with the estimator) and
@@ -366,7 +627,7 @@ nsnt_status_t nsnt_control_task_step(nsnt_control_task_t *task)
     /* Reference time from the period counter, not the clock: it cannot
      * drift or jump; its phase is taken from the counter in integers
      * (nsnt_ref_sample_step), so it keeps its precision however long the run. */
-    status = nsnt_controller_compute_step(&task->cfg, &task->ref_gen, task->step, &in, tm);
+    status = kernel_compute(task, &in, inputs_ok, tm);
     if (pose_status == NSNT_ERR_CAMERA_SILENT && !task->stopping) {
         task->stopping = 1;
         task->stop_step = task->step;

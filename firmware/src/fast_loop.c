@@ -87,17 +87,93 @@ nsnt_check_t nsnt_fast_loop_check(const nsnt_fast_loop_cfg_t *cfg)
 void nsnt_fast_loop_init(nsnt_fast_loop_t *fl, const nsnt_fast_loop_cfg_t *cfg)
 {
     fl->cfg = *cfg;
+    fl->core = NSNT_CORE_FLOAT;
     nsnt_fast_loop_rearm(fl);
+#if !NSNT_WITH_FLOAT_CORE
+    if (nsnt_fast_loop_use_core(fl, NSNT_CORE_FIXED).status != NSNT_OK) {
+        fl->cut = 1; /* no PI to run */
+    }
+#endif
+}
+
+/* Resets both wheel PIs of the loop's core. */
+static void reset_pis(nsnt_fast_loop_t *fl)
+{
+    nsnt_wheel_pi_init(&fl->pi_right, &fl->cfg.pi);
+    nsnt_wheel_pi_init(&fl->pi_left, &fl->cfg.pi);
+#if NSNT_WITH_FIXED_CORE
+    nsnt_wheel_pi_init_q(&fl->pi_q_right, &fl->pi_cfg_q);
+    nsnt_wheel_pi_init_q(&fl->pi_q_left, &fl->pi_cfg_q);
+#endif
+}
+
+nsnt_check_t nsnt_fast_loop_use_core(nsnt_fast_loop_t *fl, nsnt_core_t core)
+{
+    if (fl == NULL) {
+        return nsnt_check_make(NSNT_ERR_NULL, 0u, NSNT_WARN_NONE);
+    }
+#if NSNT_WITH_FLOAT_CORE
+    if (core == NSNT_CORE_FLOAT) {
+        fl->core = NSNT_CORE_FLOAT;
+        reset_pis(fl);
+        return nsnt_check_make(NSNT_OK, 0u, NSNT_WARN_NONE);
+    }
+#endif
+#if NSNT_WITH_FIXED_CORE
+    if (core == NSNT_CORE_FIXED) {
+        const nsnt_check_t check = nsnt_wheel_pi_cfg_to_q(&fl->cfg.pi, &fl->pi_cfg_q);
+        if (check.status == NSNT_OK) {
+            fl->core = NSNT_CORE_FIXED;
+            reset_pis(fl);
+        }
+        return check;
+    }
+#endif
+    return nsnt_check_make(NSNT_ERR_CORE_UNAVAILABLE, 0u, NSNT_WARN_NONE);
+}
+
+void nsnt_fast_loop_saturated(const nsnt_fast_loop_t *fl, int16_t *right, int16_t *left)
+{
+#if NSNT_WITH_FIXED_CORE
+    if (fl->core == NSNT_CORE_FIXED) {
+        *right = fl->pi_q_right.saturated;
+        *left = fl->pi_q_left.saturated;
+        return;
+    }
+#endif
+    *right = fl->pi_right.saturated;
+    *left = fl->pi_left.saturated;
 }
 
 void nsnt_fast_loop_rearm(nsnt_fast_loop_t *fl)
 {
     static const nsnt_fast_loop_t zero_state; /* nothing latched, drives allowed */
-    const nsnt_fast_loop_cfg_t cfg = fl->cfg;
+    const nsnt_fast_loop_t kept = *fl;        /* the configuration and the core stay */
     *fl = zero_state;
-    fl->cfg = cfg;
-    nsnt_wheel_pi_init(&fl->pi_right, &fl->cfg.pi);
-    nsnt_wheel_pi_init(&fl->pi_left, &fl->cfg.pi);
+    fl->cfg = kept.cfg;
+    fl->core = kept.core;
+#if NSNT_WITH_FIXED_CORE
+    fl->pi_cfg_q = kept.pi_cfg_q;
+#endif
+    reset_pis(fl);
+}
+
+/* One step of one wheel's PI in the loop's core; the fixed PI's float
+ * boundary is here. */
+static float pi_step(nsnt_fast_loop_t *fl, int16_t right, float setpoint_radps, float measured_radps,
+                     int16_t drive_limit_sign)
+{
+#if NSNT_WITH_FIXED_CORE
+    if (fl->core == NSNT_CORE_FIXED) {
+        const int16_t finite = (int16_t)(nsnt_isfinite(setpoint_radps) && nsnt_isfinite(measured_radps));
+        const nsnt_q24_t v = nsnt_wheel_pi_step_limited_q(right ? &fl->pi_q_right : &fl->pi_q_left,
+                                                          nsnt_q16_from_float(setpoint_radps),
+                                                          nsnt_q16_from_float(measured_radps), drive_limit_sign, finite);
+        return nsnt_q24_to_float(v);
+    }
+#endif
+    return nsnt_wheel_pi_step_limited(right ? &fl->pi_right : &fl->pi_left, setpoint_radps, measured_radps,
+                                      drive_limit_sign);
 }
 
 /* Applies the policy to every bit of fault_bits from source; returns the
@@ -156,18 +232,15 @@ nsnt_fast_loop_out_t nsnt_fast_loop_step(nsnt_fast_loop_t *fl, const nsnt_fast_l
     }
     if (fl->cut) {
         /* Integrators cleared so that a re-arm starts clean. */
-        nsnt_wheel_pi_init(&fl->pi_right, &fl->cfg.pi);
-        nsnt_wheel_pi_init(&fl->pi_left, &fl->cfg.pi);
+        reset_pis(fl);
         out.voltage_right_V = 0.0f;
         out.voltage_left_V = 0.0f;
         out.drives_enabled = 0;
         out.stop_factor = 0.0f;
         return out;
     }
-    out.voltage_right_V =
-        nsnt_wheel_pi_step_limited(&fl->pi_right, right_radps, in->measured_right_radps, in->drive_limit_right);
-    out.voltage_left_V =
-        nsnt_wheel_pi_step_limited(&fl->pi_left, left_radps, in->measured_left_radps, in->drive_limit_left);
+    out.voltage_right_V = pi_step(fl, 1, right_radps, in->measured_right_radps, in->drive_limit_right);
+    out.voltage_left_V = pi_step(fl, 0, left_radps, in->measured_left_radps, in->drive_limit_left);
     out.drives_enabled = 1;
     return out;
 }

@@ -23,6 +23,7 @@ typedef struct {
     uint16_t camera_count;
     nsnt_fast_loop_t fast;
     int16_t pi_configured;
+    nsnt_core_t core; /* the wheel PIs' numeric core (nsnt_hal_host_use_core) */
     int16_t drive_limit_right;
     int16_t drive_limit_left;
     uint16_t core_pending;   /* NSNT_FAULT_* reported since the last fast step */
@@ -107,6 +108,21 @@ nsnt_check_t nsnt_hal_host_configure_wheel_loops(const nsnt_wheel_pi_cfg_t *cfg)
         fast.pi = *cfg;
         nsnt_fast_loop_init(&g_host.fast, &fast);
         g_host.pi_configured = 1;
+        return nsnt_fast_loop_use_core(&g_host.fast, g_host.core);
+    }
+    return check;
+}
+
+nsnt_check_t nsnt_hal_host_use_core(nsnt_core_t core)
+{
+    const nsnt_core_t before = g_host.core;
+    nsnt_check_t check = nsnt_check_make(NSNT_OK, 0u, NSNT_WARN_NONE);
+    g_host.core = core;
+    if (g_host.pi_configured) {
+        check = nsnt_fast_loop_use_core(&g_host.fast, core);
+        if (check.status != NSNT_OK) {
+            g_host.core = before;
+        }
     }
     return check;
 }
@@ -168,8 +184,7 @@ void nsnt_hal_host_rearm(void)
 
 void nsnt_hal_host_wheel_loop_saturated(int16_t *right, int16_t *left)
 {
-    *right = g_host.fast.pi_right.saturated;
-    *left = g_host.fast.pi_left.saturated;
+    nsnt_fast_loop_saturated(&g_host.fast, right, left);
 }
 
 void nsnt_hal_host_fast_step(float measured_right_radps, float measured_left_radps, float *voltage_right_V,

@@ -46,6 +46,7 @@ struct Args {
     std::string out_dir;               // --out
     bool quiet = false;                // --quiet
     bool ideal = false;                // --ideal
+    nsnt_core_t core = NSNT_CORE_FLOAT; // --core
     bool realtime = false;             // --realtime
     std::optional<std::uint64_t> seed; // --seed
     LcmOptions lcm;                    // --lcm, --lcm-log
@@ -75,6 +76,20 @@ void add_options(CLI::App &app, Args &args) {
                  "it the run is realistic: wheel drives under PI loops, encoders, a\n"
                  "camera and the firmware's pose estimator (docs/realistic_mode.md)")
         ->disable_flag_override();
+    app.add_option_function<std::string>(
+           "--core",
+           [&args](const std::string &text) {
+               if (text == "float") {
+                   args.core = NSNT_CORE_FLOAT;
+               } else if (text == "fixed") {
+                   args.core = NSNT_CORE_FIXED;
+               } else {
+                   throw CLI::ValidationError("--core", "must be float or fixed, not \"" + text + "\"");
+               }
+           },
+           "the firmware's numeric core: float (default) or fixed, its fixed-point twin\n"
+           "(docs/fixed-point.md); the control task and, realistic, the wheel loops")
+        ->type_name("float|fixed");
     app.add_option_function<std::string>(
            "--seed",
            [&args](const std::string &text) {
@@ -212,6 +227,7 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
     options.can_log = args.can_log.empty() ? nullptr : &can_log;
     options.observer = args.out_dir.empty() ? nullptr : &trace;
     options.mode = args.ideal ? Mode::ideal : Mode::realistic;
+    options.core = args.core;
     options.seed = args.seed;
     SteadyWallClock wall_clock;
     Pacer pacer(wall_clock);

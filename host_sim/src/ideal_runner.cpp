@@ -30,6 +30,12 @@ RunResult detail::run_ideal(const Scenario &scenario, const RunOptions &options)
         result.stop_reason = std::string("nsnt_control_task_init: ") + nsnt_status_str(result.init_check.status);
         return result;
     }
+    result.core = options.core;
+    result.init_check = nsnt_control_task_use_core(&task, options.core);
+    if (result.init_check.status != NSNT_OK) {
+        result.stop_reason = std::string("nsnt_control_task_use_core: ") + nsnt_status_str(result.init_check.status);
+        return result;
+    }
 
     Plant plant(scenario.vehicle, scenario.rate_hz);
     plant.reset(scenario.initial_beta_rad, initial_guidance_pose(scenario));

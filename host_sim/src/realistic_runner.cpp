@@ -264,7 +264,7 @@ public:
     }
 
     // Returns "" after setting up the firmware, the driven plant and the sensors, or why it failed.
-    std::string start(nsnt_control_task_t &task, RunResult &result) {
+    std::string start(nsnt_control_task_t &task, nsnt_core_t core, RunResult &result) {
         nsnt_hal_host_reset();
         const nsnt_controller_cfg_t cfg = controller_cfg(s_);
         result.init_check = nsnt_control_task_init(&task, &cfg);
@@ -276,6 +276,15 @@ public:
             nsnt_control_task_use_estimator(&task, &est, static_cast<float>(s_.realistic.estimator.stop_ramp_s));
         if (est_check.status != NSNT_OK) {
             return std::string("nsnt_control_task_use_estimator: ") + nsnt_status_str(est_check.status);
+        }
+        result.core = core;
+        const nsnt_check_t core_check = nsnt_control_task_use_core(&task, core);
+        if (core_check.status != NSNT_OK) {
+            result.init_check = core_check;
+            return std::string("nsnt_control_task_use_core: ") + nsnt_status_str(core_check.status);
+        }
+        if (nsnt_hal_host_use_core(core).status != NSNT_OK) {
+            return "nsnt_hal_host_use_core: refused the core";
         }
         const nsnt_wheel_pi_cfg_t pi = wheel_pi_cfg(s_);
         if (nsnt_hal_host_configure_wheel_loops(&pi).status != NSNT_OK) {
@@ -520,7 +529,7 @@ RunResult run_realistic(const Scenario &scenario, const RunOptions &options) {
     const long K = period_count(scenario);
     nsnt_control_task_t task{};
     RealisticLoop loop(scenario, seed, options.can_log);
-    const std::string failure = loop.start(task, result);
+    const std::string failure = loop.start(task, options.core, result);
     if (!failure.empty()) {
         result.stop_reason = failure;
         result.realistic.seed = seed;

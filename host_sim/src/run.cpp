@@ -157,6 +157,10 @@ const char *mode_name(Mode mode) {
     return mode == Mode::realistic ? "realistic" : "ideal";
 }
 
+const char *core_name(nsnt_core_t core) {
+    return core == NSNT_CORE_FIXED ? "fixed" : "float";
+}
+
 RunResult run(const Scenario &scenario, const RunOptions &options) {
     return options.mode == Mode::realistic ? detail::run_realistic(scenario, options)
                                            : detail::run_ideal(scenario, options);

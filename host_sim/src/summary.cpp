@@ -243,6 +243,7 @@ std::string summary_json(const Scenario &s, const RunResult &r) {
     if (r.mode == Mode::realistic) {
         j["seed"] = r.realistic.seed;
     }
+    j["core"] = core_name(r.core);
     j["duration_s"] = s.duration_s;
     j["rate_hz"] = s.rate_hz;
     j["plant_step_s"] = r.plant_step_s;

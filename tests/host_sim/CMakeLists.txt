@@ -30,6 +30,8 @@ nsnt_sim_test(record_test record_test.cpp)
 # The realistic mode: its models, and its closed loop (docs/realistic_mode.md).
 nsnt_sim_test(realistic_models_test realistic_models_test.cpp)
 nsnt_sim_test(realistic_loop_test realistic_loop_test.cpp)
+# The fixed-point core in closed loop against the float core (docs/fixed-point.md).
+nsnt_sim_test(fixed_core_test fixed_core_test.cpp)
 # The joint limit in closed loop: a jackknifing run stopped at the limit.
 nsnt_sim_test(joint_limit_test joint_limit_test.cpp)
 # The simulated CAN bus and the SIL over it (docs/can.md, "The SIL on the bus").

@@ -40,10 +40,11 @@ Scenario shortened(Scenario s, double duration_s, double steady_from_s) {
     return s;
 }
 
-RunResult run_realistic(const Scenario &s, bool keep = false) {
+RunResult run_realistic(const Scenario &s, bool keep = false, nsnt_core_t core = NSNT_CORE_FLOAT) {
     RunOptions o;
     o.mode = Mode::realistic;
     o.keep_samples = keep;
+    o.core = core;
     return run(s, o);
 }
 
@@ -249,10 +250,10 @@ TEST(Dropouts, ALongerSilenceStopsTheVehicleAndKeepsItStopped) {
 // --- The paper's experiments in realistic mode -----------------------------
 
 void print_figures(const char *name, const RunResult &r) {
-    std::printf("[ figures ] %s realistic: steady max %.3f mm rms %.3f mm; estimate rms %.3f mm max %.3f mm; "
+    std::printf("[ figures ] %s realistic, %s core: steady max %.3f mm rms %.3f mm; estimate rms %.3f mm max %.3f mm; "
                 "camera %ld delivered, %ld outliers, firmware rejected %u; max current %.2f A; PI saturated %.3f %%; "
                 "RTF %.0f\n",
-                name, r.metrics.position_max_steady_m * 1e3, r.metrics.position_rms_steady_m * 1e3,
+                name, core_name(r.core), r.metrics.position_max_steady_m * 1e3, r.metrics.position_rms_steady_m * 1e3,
                 r.realistic.estimate_position_rms_m * 1e3, r.realistic.estimate_position_max_m * 1e3,
                 r.realistic.camera.delivered, r.realistic.camera.outliers, r.realistic.camera_rejected,
                 r.realistic.max_current_A, 100.0 * r.realistic.saturation_fraction, r.real_time_factor);
@@ -263,9 +264,17 @@ void print_figures(const char *name, const RunResult &r) {
 // them: the estimate's ~0.15-0.25 mm rms error (camera noise 0.7 mm through
 // the filter gain, joint quantisation 0.38 mrad), the wheel loops' lag, and
 // for EB/EC the model mismatch the ideal runs already show (6.0 / 3.1 mm).
-TEST(RealisticExperiments, EATracksToSubMillimetre) {
+// The fixed-point core (docs/fixed-point.md) is held to the same bounds.
+class RealisticExperiments : public ::testing::TestWithParam<nsnt_core_t> {};
+
+INSTANTIATE_TEST_SUITE_P(Cores, RealisticExperiments, ::testing::Values(NSNT_CORE_FLOAT, NSNT_CORE_FIXED),
+                         [](const ::testing::TestParamInfo<nsnt_core_t> &info) {
+                             return std::string(core_name(info.param));
+                         });
+
+TEST_P(RealisticExperiments, EATracksToSubMillimetre) {
     // Measured: steady max 0.37-0.62 mm, rms 0.15-0.23 mm (ideal: 0.14 / 0.035).
-    const RunResult r = run_realistic(load("EA.yaml"));
+    const RunResult r = run_realistic(load("EA.yaml"), false, GetParam());
     print_figures("EA", r);
     ASSERT_TRUE(r.completed);
     EXPECT_LT(r.metrics.position_max_steady_m, 1.0e-3);
@@ -278,9 +287,9 @@ TEST(RealisticExperiments, EATracksToSubMillimetre) {
     EXPECT_LE(r.realistic.max_current_A, 5.0);
 }
 
-TEST(RealisticExperiments, EBStaysBounded) {
+TEST_P(RealisticExperiments, EBStaysBounded) {
     // Measured: steady max 6.09-6.27 mm, rms 4.2-4.3 mm.
-    const RunResult r = run_realistic(load("EB.yaml"));
+    const RunResult r = run_realistic(load("EB.yaml"), false, GetParam());
     print_figures("EB", r);
     ASSERT_TRUE(r.completed);
     EXPECT_LT(r.metrics.position_max_steady_m, 8.0e-3);
@@ -289,11 +298,11 @@ TEST(RealisticExperiments, EBStaysBounded) {
     EXPECT_EQ(r.metrics.fault_periods, 0);
 }
 
-TEST(RealisticExperiments, ECStaysBounded) {
+TEST_P(RealisticExperiments, ECStaysBounded) {
     // Measured: steady max 3.64-4.14 mm, rms 2.21-2.25 mm. EC is the most
     // noise-sensitive (J^-1 gain ~1e4): with estimator gains of 0.15/0.10 the
     // tractor chattered into footnote-1 jackknifes; the defaults 0.05/0.03 do not.
-    const RunResult r = run_realistic(load("EC.yaml"));
+    const RunResult r = run_realistic(load("EC.yaml"), false, GetParam());
     print_figures("EC", r);
     ASSERT_TRUE(r.completed);
     EXPECT_LT(r.metrics.position_max_steady_m, 6.0e-3);

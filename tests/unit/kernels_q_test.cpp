@@ -120,12 +120,13 @@ struct FixedCore {
     // the Q16.16 rounding of the omega row's entries (2^-16 of the grown u_i).
     static constexpr double cascade_abs = 1.0 / 65536.0;
     static constexpr double cascade_rel = 1.0 / 65536.0;
-    // The pose's Q16.16 (7.6e-6 m) times the law's position gain (k0 |v_r| up to 27 1/(m s) here).
-    static constexpr double phi = 1.0e-3;
+    // Q8.24 poses and reference (6e-8) times the law's gains (k0 |v_r| up to 27 1/(m s) here).
+    static constexpr double phi = 1.0e-5;
+    // Q16.16 wheel speeds after a Q16.16 division by s.
     static constexpr double wheels = 1.0e-3;
-    static constexpr double ref_pos = 2.0e-5;
-    static constexpr double ref_theta = 2.0e-5; // Q16.16 of the path velocity (1.5e-5 m/s)
-    static constexpr double ref_vel = 4.0e-5;
+    static constexpr double ref_pos = 5.0e-6;
+    static constexpr double ref_theta = 1.0e-6;
+    static constexpr double ref_vel = 1.0e-6;
     static constexpr double pi_volt = 5.0e-4;
     static constexpr double predict_pos = 2.0e-4;
 
@@ -137,11 +138,11 @@ struct FixedCore {
         for (uint16_t i = 0; i < c.n_trailers; ++i)
             bq[i] = nsnt_q24_from_float(beta[i]);
         nsnt_twist_q_t u[NSNT_MAX_TRAILERS + 1];
-        const nsnt_twist_q_t p{nsnt_q16_from_float(static_cast<float>(phi.w)),
-                               nsnt_q16_from_float(static_cast<float>(phi.v))};
+        const nsnt_twist_q24_t p{nsnt_q24_from_float(static_cast<float>(phi.w)),
+                                 nsnt_q24_from_float(static_cast<float>(phi.v))};
         ASSERT_EQ(nsnt_cascade_chain_q(&cq, bq, p, u), 0);
         for (uint16_t i = 0; i <= c.n_trailers; ++i)
-            out[i] = {nsnt_q16_to_float(u[i].omega_radps), nsnt_q16_to_float(u[i].v_mps)};
+            out[i] = {u[i].omega_radps / 65536.0, u[i].v_mps / 65536.0};
     }
     static Twist outer(const nsnt_outer_loop_cfg_t &cfg, const nsnt_ref_sample_t &ref, const nsnt_pose_t &q)
     {
@@ -149,10 +150,10 @@ struct FixedCore {
         EXPECT_EQ(nsnt_outer_loop_to_q(&cfg, &g).status, NSNT_OK);
         nsnt_ref_sample_q_t r;
         r.pose = nsnt_pose_to_q(&ref.pose);
-        r.u = {nsnt_q16_from_float(ref.u.omega_radps), nsnt_q16_from_float(ref.u.v_mps)};
+        r.u = {nsnt_q24_from_float(ref.u.omega_radps), nsnt_q24_from_float(ref.u.v_mps)};
         const nsnt_pose_q_t pq = nsnt_pose_to_q(&q);
-        const nsnt_twist_q_t p = nsnt_outer_loop_q(&g, &r, &pq);
-        return {nsnt_q16_to_float(p.omega_radps), nsnt_q16_to_float(p.v_mps)};
+        const nsnt_twist_q24_t p = nsnt_outer_loop_q(&g, &r, &pq);
+        return {p.omega_radps / 16777216.0, p.v_mps / 16777216.0};
     }
     static void scale(const nsnt_tractor_t &t, Twist u0, Twist *u0s, double *s, double *wr, double *wl)
     {
@@ -179,10 +180,10 @@ struct FixedCore {
         if (nsnt_ref_sample_step_q(&gen, step, &s) != NSNT_OK)
             return false;
         q[0] = nsnt_q24_to_float(s.pose.theta_rad);
-        q[1] = s.pose.x_m / 65536.0;
-        q[2] = s.pose.y_m / 65536.0;
-        u[0] = s.u.omega_radps / 65536.0;
-        u[1] = s.u.v_mps / 65536.0;
+        q[1] = s.pose.x_m / 16777216.0;
+        q[2] = s.pose.y_m / 16777216.0;
+        u[0] = s.u.omega_radps / 16777216.0;
+        u[1] = s.u.v_mps / 16777216.0;
         return true;
     }
     static double pi_run(const nsnt_wheel_pi_cfg_t &cfg, const double *sp, const double *meas, int n)
@@ -215,8 +216,8 @@ struct FixedCore {
             nsnt_estimator_predict_q(&est, static_cast<uint32_t>(k) * 10000u, w, bq, 1);
         const nsnt_pose_q_t p = nsnt_estimator_pose_q(&est);
         pose[0] = nsnt_q24_to_float(p.theta_rad);
-        pose[1] = p.x_m / 65536.0;
-        pose[2] = p.y_m / 65536.0;
+        pose[1] = p.x_m / 16777216.0;
+        pose[2] = p.y_m / 16777216.0;
     }
 };
 

@@ -29,9 +29,15 @@
 
 #include <stdint.h>
 
+#include "nsnt/config.h"
 #include "nsnt/controller.h"
+#include "nsnt/fixed/core.h"
 #include "nsnt/pose_estimator.h"
 #include "nsnt/telemetry.h"
+#if NSNT_WITH_FIXED_CORE
+#include "nsnt/fixed/controller_q.h"
+#include "nsnt/fixed/pose_estimator_q.h"
+#endif
 
 #ifdef __cplusplus
 extern "C" {
@@ -102,6 +108,12 @@ typedef struct {
     int16_t has_clock;       /* 1 once a step has read the clock */
     int32_t heading_turns;   /* whole turns taken off the reference heading (nsnt_ref_rebase_heading)
                                  since init or the start: the HAL's pose is moved by as many */
+    nsnt_core_t core;        /* which numeric core runs the kernels (nsnt_control_task_use_core) */
+#if NSNT_WITH_FIXED_CORE
+    nsnt_controller_cfg_q_t cfg_q;  /* cfg in the fixed core's formats */
+    nsnt_ref_gen_q_t ref_gen_q;     /* the fixed core's reference generator */
+    nsnt_estimator_q_t estimator_q; /* the fixed core's estimator */
+#endif
 } nsnt_control_task_t;
 
 /* The clock check, while the task relies on the HAL clock (with its
@@ -128,6 +140,18 @@ nsnt_check_t nsnt_control_task_init(nsnt_control_task_t *task, const nsnt_contro
  * NSNT_ERR_NOT_INITIALISED. */
 nsnt_check_t nsnt_control_task_use_estimator(nsnt_control_task_t *task, const nsnt_estimator_cfg_t *cfg,
                                              float stop_ramp_s);
+
+/* Chooses the numeric core whose kernels the task runs (after init and,
+ * when used, nsnt_control_task_use_estimator, before the first step): the
+ * controller's compute, the estimator's predict, fuse, align, pose, silence
+ * and rebase, and the reference's heading rebase. The sequencing (clock,
+ * start, stop ramp, faults) is the same code for both. The fixed core
+ * converts the configuration here, once; it refuses one its formats cannot
+ * hold with NSNT_ERR_Q_RANGE naming the part (the trailer where there is
+ * one), and a core this build does not contain with
+ * NSNT_ERR_CORE_UNAVAILABLE; the task then keeps its core. Returns
+ * NSNT_ERR_NOT_INITIALISED before a successful init. */
+nsnt_check_t nsnt_control_task_use_core(nsnt_control_task_t *task, nsnt_core_t core);
 
 /* Clears the latched controlled stop of a camera silence (the operator's
  * deliberate re-arm, together with the backend's), but only when the camera

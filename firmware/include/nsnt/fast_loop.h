@@ -21,8 +21,13 @@
 
 #include <stdint.h>
 
+#include "nsnt/config.h"
+#include "nsnt/fixed/core.h"
 #include "nsnt/status.h"
 #include "nsnt/wheel_pi.h"
+#if NSNT_WITH_FIXED_CORE
+#include "nsnt/fixed/wheel_pi_q.h"
+#endif
 
 #ifdef __cplusplus
 extern "C" {
@@ -126,17 +131,34 @@ typedef struct {
     int16_t stopping;        /* 1 while the ramp of a latched stop runs or has run */
     uint32_t stop_steps;     /* steps since the ramp began */
     int16_t cut;             /* 1: the drives are off until re-armed */
+    nsnt_core_t core;        /* which wheel PI runs (nsnt_fast_loop_use_core) */
+#if NSNT_WITH_FIXED_CORE
+    nsnt_wheel_pi_cfg_q_t pi_cfg_q; /* cfg.pi in the fixed core's formats */
+    nsnt_wheel_pi_q_t pi_q_right;
+    nsnt_wheel_pi_q_t pi_q_left;
+#endif
 } nsnt_fast_loop_t;
 
 /* Returns the PI check's error (NSNT_ERR_WHEEL_PI), NSNT_ERR_STOP_RAMP unless
  * stop_ramp_s is finite and > 0, NSNT_ERR_NULL for a NULL cfg. */
 nsnt_check_t nsnt_fast_loop_check(const nsnt_fast_loop_cfg_t *cfg);
 
-/* Resets fl with cfg: integrators zero, nothing latched, drives allowed. */
+/* Resets fl with cfg: integrators zero, nothing latched, drives allowed,
+ * the default core's PI (the float one when built; a fixed-only build
+ * whose formats cannot hold cfg.pi keeps the drives cut). */
 void nsnt_fast_loop_init(nsnt_fast_loop_t *fl, const nsnt_fast_loop_cfg_t *cfg);
+
+/* Chooses the wheel PI's numeric core after init (integrators zero): the
+ * fixed core converts cfg.pi once. Returns NSNT_ERR_Q_RANGE when its
+ * formats cannot hold the gains, NSNT_ERR_CORE_UNAVAILABLE for a core this
+ * build lacks; the loop then keeps its core. */
+nsnt_check_t nsnt_fast_loop_use_core(nsnt_fast_loop_t *fl, nsnt_core_t core);
 
 /* Runs one step of the fast loop on in and returns its outputs. */
 nsnt_fast_loop_out_t nsnt_fast_loop_step(nsnt_fast_loop_t *fl, const nsnt_fast_loop_in_t *in);
+
+/* Writes whether each wheel's PI clipped its last output (of the loop's core). */
+void nsnt_fast_loop_saturated(const nsnt_fast_loop_t *fl, int16_t *right, int16_t *left);
 
 /* Clears every latched stop of the fast loop (the operator's deliberate
  * re-arm only). A fault still present latches again when it is next raised.

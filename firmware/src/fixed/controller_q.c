@@ -31,8 +31,8 @@ nsnt_pose_q_t nsnt_pose_to_q(const nsnt_pose_t *p)
 {
     nsnt_pose_q_t q;
     q.theta_rad = nsnt_q24_from_float(p->theta_rad);
-    q.x_m = nsnt_q16_from_float(p->x_m);
-    q.y_m = nsnt_q16_from_float(p->y_m);
+    q.x_m = nsnt_q24_from_float(p->x_m);
+    q.y_m = nsnt_q24_from_float(p->y_m);
     return q;
 }
 
@@ -40,8 +40,8 @@ nsnt_pose_t nsnt_pose_from_q(const nsnt_pose_q_t *q)
 {
     nsnt_pose_t p;
     p.theta_rad = nsnt_q24_to_float(q->theta_rad);
-    p.x_m = nsnt_q16_to_float(q->x_m);
-    p.y_m = nsnt_q16_to_float(q->y_m);
+    p.x_m = nsnt_q24_to_float(q->x_m);
+    p.y_m = nsnt_q24_to_float(q->y_m);
     return p;
 }
 
@@ -49,7 +49,8 @@ void nsnt_controller_input_to_q(uint16_t n_trailers, const float *beta_rad, cons
                                 nsnt_controller_input_q_t *out)
 {
     uint16_t i;
-    int16_t finite = (int16_t)(nsnt_isfinite(q_N->theta_rad) && nsnt_isfinite(q_N->x_m) && nsnt_isfinite(q_N->y_m));
+    /* A pose beyond the formats (+-128 m, +-128 rad) is no reading either. */
+    int16_t finite = (int16_t)(nsnt_q24_holds(q_N->theta_rad) && nsnt_q24_holds(q_N->x_m) && nsnt_q24_holds(q_N->y_m));
     for (i = 0u; i < n_trailers; ++i) {
         finite = (int16_t)(finite && nsnt_isfinite(beta_rad[i]));
         out->beta_rad[i] = nsnt_q24_from_float(beta_rad[i]);
@@ -151,11 +152,13 @@ void nsnt_controller_out_q_to_telemetry(const nsnt_controller_out_q_t *out, uint
     }
     tm->q_N = nsnt_pose_from_q(q_N);
     tm->ref.pose = nsnt_pose_from_q(&out->ref.pose);
-    tm->ref.u = twist_from_q(out->ref.u);
+    tm->ref.u.omega_radps = nsnt_q24_to_float(out->ref.u.omega_radps);
+    tm->ref.u.v_mps = nsnt_q24_to_float(out->ref.u.v_mps);
     tm->e_N.theta_rad = nsnt_q24_to_float(out->e_N.theta_rad);
-    tm->e_N.x_m = nsnt_q16_to_float(out->e_N.x_m);
-    tm->e_N.y_m = nsnt_q16_to_float(out->e_N.y_m);
-    tm->phi = twist_from_q(out->phi);
+    tm->e_N.x_m = nsnt_q24_to_float(out->e_N.x_m);
+    tm->e_N.y_m = nsnt_q24_to_float(out->e_N.y_m);
+    tm->phi.omega_radps = nsnt_q24_to_float(out->phi.omega_radps);
+    tm->phi.v_mps = nsnt_q24_to_float(out->phi.v_mps);
     tm->u0_raw = twist_from_q(out->u0_raw);
     tm->u0_cmd = twist_from_q(out->u0_cmd);
     tm->scale = nsnt_q16_to_float(out->scale);

@@ -48,8 +48,8 @@ nsnt_guidance_error_q_t nsnt_guidance_error_q(const nsnt_pose_q_t *q_Nr, const n
 /* The guidance error with its position part in the guidance segment's frame. */
 typedef struct {
     nsnt_q24_t theta_rad; /* Q8.24 */
-    nsnt_q16_t along_m;   /* Q16.16 */
-    nsnt_q16_t across_m;  /* Q16.16 */
+    nsnt_q24_t along_m;   /* Q8.24 */
+    nsnt_q24_t across_m;  /* Q8.24 */
 } body_error_q_t;
 
 static body_error_q_t body_error(const nsnt_ref_sample_q_t *ref, const nsnt_pose_q_t *q_N)
@@ -65,56 +65,56 @@ static body_error_q_t body_error(const nsnt_ref_sample_q_t *ref, const nsnt_pose
     return b;
 }
 
-static nsnt_twist_q_t phi_samson(const nsnt_outer_loop_q_t *g, const nsnt_ref_sample_q_t *ref,
+static nsnt_twist_q24_t phi_samson(const nsnt_outer_loop_q_t *g, const nsnt_ref_sample_q_t *ref,
                                  const nsnt_pose_q_t *q_N)
 {
     const body_error_q_t e = body_error(ref, q_N);
-    const nsnt_q16_t w_r = ref->u.omega_radps;
-    const nsnt_q16_t v_r = ref->u.v_mps;
-    const nsnt_q16_t k0_v = nsnt_q_mul(g->k0_pm2, v_r, 16u); /* k0 v_r [1/(m s)] */
-    /* omega_r^2 + k0 v_r^2 in Q32.32 (64 bits), its square root in Q16.16. */
-    const int64_t sum_q32 = (int64_t)w_r * w_r + (int64_t)k0_v * v_r;
-    const nsnt_q16_t root = nsnt_q_sat((int64_t)nsnt_q_isqrt64((uint64_t)(sum_q32 > 0 ? sum_q32 : 0)));
-    const nsnt_q16_t k_ps = nsnt_q_mul(g->two_xi, root, 16u);
+    const nsnt_q24_t w_r = ref->u.omega_radps;
+    const nsnt_q24_t v_r = ref->u.v_mps;
+    const nsnt_q24_t k0_v = nsnt_q_mul(g->k0_pm2, v_r, 16u); /* k0 v_r [1/(m s)], Q8.24 */
+    /* omega_r^2 + k0 v_r^2 in Q16.48 (two terms below 2^62), its square root in Q8.24. */
+    const int64_t sum_q48 = (int64_t)w_r * w_r + (int64_t)k0_v * v_r;
+    const nsnt_q24_t root = nsnt_q_sat((int64_t)nsnt_q_isqrt64((uint64_t)(sum_q48 > 0 ? sum_q48 : 0)));
+    const nsnt_q24_t k_ps = nsnt_q_mul(g->two_xi, root, 16u);
     nsnt_q24_t s_th;
     nsnt_q24_t c_th;
-    nsnt_twist_q_t phi;
+    nsnt_twist_q24_t phi;
     nsnt_q_sincos(e.theta_rad, &s_th, &c_th);
     {
-        /* k0 v_r e_across sinc(e_theta): Q16 x Q16 x Q24 in two roundings. */
-        const nsnt_q16_t k0_v_across = nsnt_q_mul(k0_v, e.across_m, 16u);
-        const nsnt_q16_t coupling = nsnt_q_mul(k0_v_across, nsnt_q_sinc(e.theta_rad), 24u);
-        const nsnt_q16_t heading = nsnt_q_mul(k_ps, e.theta_rad, 24u);
+        /* k0 v_r e_across sinc(e_theta): Q24 x Q24 x Q24 in two roundings. */
+        const nsnt_q24_t k0_v_across = nsnt_q_mul(k0_v, e.across_m, 24u);
+        const nsnt_q24_t coupling = nsnt_q_mul(k0_v_across, nsnt_q_sinc(e.theta_rad), 24u);
+        const nsnt_q24_t heading = nsnt_q_mul(k_ps, e.theta_rad, 24u);
         phi.omega_radps = nsnt_q_add(nsnt_q_add(w_r, coupling), heading);
     }
-    phi.v_mps = nsnt_q_add(nsnt_q_mul(v_r, c_th, 24u), nsnt_q_mul(k_ps, e.along_m, 16u));
+    phi.v_mps = nsnt_q_add(nsnt_q_mul(v_r, c_th, 24u), nsnt_q_mul(k_ps, e.along_m, 24u));
     return phi;
 }
 
-static nsnt_twist_q_t phi_kanayama(const nsnt_outer_loop_q_t *g, const nsnt_ref_sample_q_t *ref,
+static nsnt_twist_q24_t phi_kanayama(const nsnt_outer_loop_q_t *g, const nsnt_ref_sample_q_t *ref,
                                    const nsnt_pose_q_t *q_N)
 {
     const body_error_q_t e = body_error(ref, q_N);
-    const nsnt_q16_t w_r = ref->u.omega_radps;
-    const nsnt_q16_t v_r = ref->u.v_mps;
+    const nsnt_q24_t w_r = ref->u.omega_radps;
+    const nsnt_q24_t v_r = ref->u.v_mps;
     nsnt_q24_t s_th;
     nsnt_q24_t c_th;
-    nsnt_twist_q_t phi;
+    nsnt_twist_q24_t phi;
     nsnt_q_sincos(e.theta_rad, &s_th, &c_th);
     {
-        /* |v_r| on the heading term: see outer_loop.c. */
-        const nsnt_q16_t lateral = nsnt_q_mul(nsnt_q_mul(v_r, g->ky_pm2, 16u), e.across_m, 16u);
-        const nsnt_q16_t heading = nsnt_q_mul(nsnt_q_mul(nsnt_q_abs(v_r), g->ktheta_pm, 16u), s_th, 24u);
+        /* |v_r| on the heading term: see outer_loop.c. All terms in Q24. */
+        const nsnt_q24_t lateral = nsnt_q_mul(nsnt_q_mul(v_r, g->ky_pm2, 16u), e.across_m, 24u);
+        const nsnt_q24_t heading = nsnt_q_mul(nsnt_q_mul(nsnt_q_abs(v_r), g->ktheta_pm, 16u), s_th, 24u);
         phi.omega_radps = nsnt_q_add(nsnt_q_add(w_r, lateral), heading);
     }
     phi.v_mps = nsnt_q_add(nsnt_q_mul(v_r, c_th, 24u), nsnt_q_mul(g->kx_ps, e.along_m, 16u));
     return phi;
 }
 
-nsnt_twist_q_t nsnt_outer_loop_q(const nsnt_outer_loop_q_t *cfg, const nsnt_ref_sample_q_t *ref,
+nsnt_twist_q24_t nsnt_outer_loop_q(const nsnt_outer_loop_q_t *cfg, const nsnt_ref_sample_q_t *ref,
                                  const nsnt_pose_q_t *q_N)
 {
-    const nsnt_twist_q_t zero = {0, 0};
+    const nsnt_twist_q24_t zero = {0, 0};
     switch (cfg->law) {
     case NSNT_LAW_SAMSON:
         return phi_samson(cfg, ref, q_N);

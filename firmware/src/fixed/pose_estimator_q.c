@@ -24,7 +24,7 @@ nsnt_check_t nsnt_estimator_cfg_to_q(const nsnt_estimator_cfg_t *cfg, nsnt_estim
     }
     /* Gains lie in (0, 1] and Q8.24 holds them; a gate, its growth and the
      * timeout must fit theirs and not round to 0. */
-    if (!nsnt_q16_holds(cfg->gate_position_m) || nsnt_q16_from_float(cfg->gate_position_m) == 0 ||
+    if (!nsnt_q24_holds(cfg->gate_position_m) || nsnt_q24_from_float(cfg->gate_position_m) == 0 ||
         !nsnt_q24_holds(cfg->gate_heading_rad) || nsnt_q24_from_float(cfg->gate_heading_rad) == 0 ||
         !nsnt_q16_holds(cfg->gate_growth_mps) || nsnt_q24_from_float(cfg->gain_position) == 0 ||
         nsnt_q24_from_float(cfg->gain_heading) == 0 || !(cfg->silence_timeout_s < 4294.0f)) {
@@ -32,7 +32,7 @@ nsnt_check_t nsnt_estimator_cfg_to_q(const nsnt_estimator_cfg_t *cfg, nsnt_estim
     }
     out->gain_position = nsnt_q24_from_float(cfg->gain_position);
     out->gain_heading = nsnt_q24_from_float(cfg->gain_heading);
-    out->gate_position_m = nsnt_q16_from_float(cfg->gate_position_m);
+    out->gate_position_m = nsnt_q24_from_float(cfg->gate_position_m);
     out->gate_heading_rad = nsnt_q24_from_float(cfg->gate_heading_rad);
     out->gate_growth_mps = nsnt_q16_from_float(cfg->gate_growth_mps);
     out->silence_timeout_us = (uint32_t)(cfg->silence_timeout_s * 1.0e6f + 0.5f);
@@ -119,8 +119,8 @@ nsnt_status_t nsnt_estimator_predict_q(nsnt_estimator_q_t *est, uint32_t t_us, n
             nsnt_q24_t c;
             nsnt_q_sincos(theta_mid, &s, &c);
             next.theta_rad = nsnt_q_add(next.theta_rad, d_theta);
-            next.x_m = nsnt_q_add(next.x_m, nsnt_q_mul(dist_m, c, 32u)); /* Q24 x Q24 -> Q16 */
-            next.y_m = nsnt_q_add(next.y_m, nsnt_q_mul(dist_m, s, 32u));
+            next.x_m = nsnt_q_add(next.x_m, nsnt_q_mul(dist_m, c, 24u)); /* Q24 x Q24 -> Q24 */
+            next.y_m = nsnt_q_add(next.y_m, nsnt_q_mul(dist_m, s, 24u));
             saturated = (int16_t)(saturated || nsnt_q_saturated(d_theta) || nsnt_q_saturated(dist_m));
         }
         if (saturated || pose_saturated(&next)) {
@@ -163,11 +163,11 @@ static void start_from(nsnt_estimator_q_t *est, const nsnt_pose_q_t *z, uint32_t
     ++est->accepted;
 }
 
-/* Returns the position gate [m, Q16.16] since_us after the last fix: gate + growth t. */
-static nsnt_q16_t position_gate(const nsnt_estimator_cfg_q_t *cfg, uint32_t since_us)
+/* Returns the position gate [m, Q8.24] since_us after the last fix: gate + growth t. */
+static nsnt_q24_t position_gate(const nsnt_estimator_cfg_q_t *cfg, uint32_t since_us)
 {
-    /* growth [Q16.16 m/s] x since [ms] / 1000: 2^31 x 2^22 fits 64 bits. */
-    const int64_t grown = ((int64_t)cfg->gate_growth_mps * (int64_t)(since_us / 1000u) + 500) / 1000;
+    /* growth [Q16.16 m/s] x since [ms] x 256 / 1000, to Q8.24: 2^31 x 2^22 x 2^8 fits 64 bits. */
+    const int64_t grown = ((int64_t)cfg->gate_growth_mps * (int64_t)(since_us / 1000u) * 256 + 500) / 1000;
     return nsnt_q_sat((int64_t)cfg->gate_position_m + grown);
 }
 
@@ -181,9 +181,9 @@ nsnt_fuse_result_t nsnt_estimator_fuse_q(nsnt_estimator_q_t *est, const nsnt_pos
     nsnt_pose_q_t at;
     uint32_t age_us;
     nsnt_q24_t d_theta;
-    nsnt_q16_t dx;
-    nsnt_q16_t dy;
-    nsnt_q16_t gate_m;
+    nsnt_q24_t dx;
+    nsnt_q24_t dy;
+    nsnt_q24_t gate_m;
     nsnt_q24_t gate_rad;
 
     if (!finite) {
@@ -223,7 +223,9 @@ nsnt_fuse_result_t nsnt_estimator_fuse_q(nsnt_estimator_q_t *est, const nsnt_pos
     age_us = (uint32_t)nsnt_clock_elapsed(newest->t_us, capture_us);
     gate_m = position_gate(&est->cfg, (est->quiet_us > age_us) ? (est->quiet_us - age_us) : 0u);
     gate_rad = nsnt_q_mul(est->cfg.gate_heading_rad, nsnt_q_div(gate_m, est->cfg.gate_position_m, 16u), 16u);
-    if ((int64_t)dx * dx + (int64_t)dy * dy > (int64_t)gate_m * gate_m || nsnt_q_abs(d_theta) > gate_rad) {
+    /* Squares in Q16.48, each below 2^62: their sum fits 64 unsigned bits. */
+    if ((uint64_t)((int64_t)dx * dx) + (uint64_t)((int64_t)dy * dy) > (uint64_t)((int64_t)gate_m * gate_m) ||
+        nsnt_q_abs(d_theta) > gate_rad) {
         ++est->rejected;
         return NSNT_FUSE_GATED;
     }
@@ -232,8 +234,8 @@ nsnt_fuse_result_t nsnt_estimator_fuse_q(nsnt_estimator_q_t *est, const nsnt_pos
         /* The correction at the capture time, carried to every later pose
          * as one rigid transform (pose_estimator.c). */
         const nsnt_q24_t dth = nsnt_q_mul(est->cfg.gain_heading, d_theta, 24u);
-        const nsnt_q16_t cx = nsnt_q_add(at.x_m, nsnt_q_mul(est->cfg.gain_position, dx, 24u));
-        const nsnt_q16_t cy = nsnt_q_add(at.y_m, nsnt_q_mul(est->cfg.gain_position, dy, 24u));
+        const nsnt_q24_t cx = nsnt_q_add(at.x_m, nsnt_q_mul(est->cfg.gain_position, dx, 24u));
+        const nsnt_q24_t cy = nsnt_q_add(at.y_m, nsnt_q_mul(est->cfg.gain_position, dy, 24u));
         uint16_t k = (j == est->newest) ? j : ring_next(j);
         nsnt_q24_t s;
         nsnt_q24_t c;

@@ -3,11 +3,12 @@
 
 #include <stddef.h>
 
+#include <math.h>
+
 #include "nsnt/config.h"
 
-/* The fastest path the formats hold: speed^2 in Q32.32 stays below 2^47
- * (nsnt_q_div64), with margin [m/s]. */
-#define REF_Q_MAX_SPEED_MPS 128.0f
+/* The fastest path the formats hold: its velocity in Q8.24 [m/s]. */
+#define REF_Q_MAX_SPEED_MPS 127.0f
 
 /* Returns 1 when every value converts to Q16.16 unsaturated. Boundary. */
 static int16_t all_q16(const float *v, uint16_t n)
@@ -32,26 +33,28 @@ nsnt_check_t nsnt_ref_gen_to_q(const nsnt_ref_gen_t *gen, nsnt_ref_gen_q_t *out)
     *out = zero_state;
     out->kind = c->kind;
     out->backward = (int16_t)(c->direction == NSNT_DIR_BACKWARD);
-    out->min_speed_mps = nsnt_q16_from_float(NSNT_REF_MIN_SPEED_MPS);
+    out->min_speed_mps = nsnt_q24_from_float(NSNT_REF_MIN_SPEED_MPS);
     if (c->kind == NSNT_REF_LISSAJOUS) {
         const nsnt_lissajous_t *l = &c->lissajous;
-        const float v[10] = {l->cx_m + l->ax_m, l->cx_m - l->ax_m, l->cy_m + l->ay_m, l->cy_m - l->ay_m,
-                             l->ax_m * l->wx_radps, l->ay_m * l->wy_radps, l->ax_m * l->wx_radps * l->wx_radps,
-                             l->ay_m * l->wy_radps * l->wy_radps, l->px_rad * 16.0f, l->py_rad * 16.0f};
-        const float speed2 = v[4] * v[4] + v[5] * v[5];
+        /* Every value in Q8.24: x256 tested against Q16.16's bound. */
+        const float v[10] = {256.0f * (fabsf(l->cx_m) + fabsf(l->ax_m)), 256.0f * (fabsf(l->cy_m) + fabsf(l->ay_m)),
+                             0.0f, 0.0f, 256.0f * l->ax_m * l->wx_radps, 256.0f * l->ay_m * l->wy_radps,
+                             256.0f * l->ax_m * l->wx_radps * l->wx_radps, 256.0f * l->ay_m * l->wy_radps * l->wy_radps,
+                             l->px_rad * 256.0f, l->py_rad * 256.0f};
+        const float speed2 = (v[4] * v[4] + v[5] * v[5]) * (1.0f / 65536.0f);
         /* The phases go through Q8.24 (|p| < 128 rad: the x16 above tests
          * it against the Q16.16 bound). */
         if (!all_q16(v, 10u) || !(speed2 < REF_Q_MAX_SPEED_MPS * REF_Q_MAX_SPEED_MPS)) {
             return nsnt_check_make(NSNT_ERR_Q_RANGE, 0u, NSNT_WARN_NONE);
         }
-        out->cx_m = nsnt_q16_from_float(l->cx_m);
-        out->cy_m = nsnt_q16_from_float(l->cy_m);
-        out->ax_m = nsnt_q16_from_float(l->ax_m);
-        out->ay_m = nsnt_q16_from_float(l->ay_m);
-        out->ax_wx = nsnt_q16_from_float(v[4]);
-        out->ay_wy = nsnt_q16_from_float(v[5]);
-        out->ax_wx2 = nsnt_q16_from_float(v[6]);
-        out->ay_wy2 = nsnt_q16_from_float(v[7]);
+        out->cx_m = nsnt_q24_from_float(l->cx_m);
+        out->cy_m = nsnt_q24_from_float(l->cy_m);
+        out->ax_m = nsnt_q24_from_float(l->ax_m);
+        out->ay_m = nsnt_q24_from_float(l->ay_m);
+        out->ax_wx = nsnt_q24_from_float(l->ax_m * l->wx_radps);
+        out->ay_wy = nsnt_q24_from_float(l->ay_m * l->wy_radps);
+        out->ax_wx2 = nsnt_q24_from_float(l->ax_m * l->wx_radps * l->wx_radps);
+        out->ay_wy2 = nsnt_q24_from_float(l->ay_m * l->wy_radps * l->wy_radps);
         out->px_turns = nsnt_q24_to_turns(nsnt_q24_from_float(l->px_rad));
         out->py_turns = nsnt_q24_to_turns(nsnt_q24_from_float(l->py_rad));
         out->step_turns_x = gen->step_turns_x;
@@ -59,16 +62,16 @@ nsnt_check_t nsnt_ref_gen_to_q(const nsnt_ref_gen_t *gen, nsnt_ref_gen_q_t *out)
     } else {
         const nsnt_line_t *l = &c->line;
         const nsnt_path_point_t p0 = nsnt_ref_path(c, 0.0f); /* its start and velocity */
-        const float v[4] = {l->x0_m, l->y0_m, p0.dx_mps, p0.dy_mps};
+        const float v[4] = {256.0f * l->x0_m, 256.0f * l->y0_m, 256.0f * p0.dx_mps, 256.0f * p0.dy_mps};
         const float step_x_m = p0.dx_mps * gen->dt_s;
         const float step_y_m = p0.dy_mps * gen->dt_s;
         if (!all_q16(v, 4u) || !(l->speed_mps < REF_Q_MAX_SPEED_MPS) || !(gen->dt_s > 0.0f)) {
             return nsnt_check_make(NSNT_ERR_Q_RANGE, 0u, NSNT_WARN_NONE);
         }
-        out->x0_m = nsnt_q16_from_float(l->x0_m);
-        out->y0_m = nsnt_q16_from_float(l->y0_m);
-        out->line_dx_mps = nsnt_q16_from_float(p0.dx_mps);
-        out->line_dy_mps = nsnt_q16_from_float(p0.dy_mps);
+        out->x0_m = nsnt_q24_from_float(l->x0_m);
+        out->y0_m = nsnt_q24_from_float(l->y0_m);
+        out->line_dx_mps = nsnt_q24_from_float(p0.dx_mps);
+        out->line_dy_mps = nsnt_q24_from_float(p0.dy_mps);
         /* Q32.32 of the advance per period (below 2^30 m for any speed < 128 m/s at any rate above 2^-23 Hz). */
         out->line_dx_q32 = (int64_t)(step_x_m * 4294967296.0f);
         out->line_dy_q32 = (int64_t)(step_y_m * 4294967296.0f);
@@ -85,14 +88,16 @@ static nsnt_turn_t phase_turns(uint64_t step_turns, uint32_t step, nsnt_turn_t p
 
 nsnt_status_t nsnt_ref_sample_step_q(nsnt_ref_gen_q_t *gen, uint32_t step, nsnt_ref_sample_q_t *out)
 {
-    nsnt_q16_t x_m;
-    nsnt_q16_t y_m;
-    nsnt_q16_t dx;
-    nsnt_q16_t dy;
-    nsnt_q16_t ddx = 0;
-    nsnt_q16_t ddy = 0;
+    nsnt_q24_t x_m;
+    nsnt_q24_t y_m;
+    nsnt_q24_t dx;
+    nsnt_q24_t dy;
+    nsnt_q24_t ddx = 0;
+    nsnt_q24_t ddy = 0;
     nsnt_q24_t path_rad;
-    nsnt_q16_t speed_mps;
+    nsnt_q24_t speed_mps;
+    int64_t num;
+    int64_t den;
     nsnt_q24_t theta_rad;
 
     if (gen->kind == NSNT_REF_LISSAJOUS) {
@@ -109,8 +114,10 @@ nsnt_status_t nsnt_ref_sample_step_q(nsnt_ref_gen_q_t *gen, uint32_t step, nsnt_
         ddx = -nsnt_q_mul(gen->ax_wx2, sx, 24u);
         ddy = -nsnt_q_mul(gen->ay_wy2, sy, 24u);
     } else {
-        x_m = nsnt_q_add(gen->x0_m, nsnt_q_round_shift(gen->line_dx_q32 * (int64_t)step, 16u));
-        y_m = nsnt_q_add(gen->y0_m, nsnt_q_round_shift(gen->line_dy_q32 * (int64_t)step, 16u));
+        /* Q32.32 advance x step, to Q8.24; beyond +-128 m it saturates (the
+         * line has left the frame the formats hold). */
+        x_m = nsnt_q_add(gen->x0_m, nsnt_q_round_shift(gen->line_dx_q32 * (int64_t)step, 8u));
+        y_m = nsnt_q_add(gen->y0_m, nsnt_q_round_shift(gen->line_dy_q32 * (int64_t)step, 8u));
         dx = gen->line_dx_mps;
         dy = gen->line_dy_mps;
     }
@@ -128,8 +135,16 @@ nsnt_status_t nsnt_ref_sample_step_q(nsnt_ref_gen_q_t *gen, uint32_t step, nsnt_
     out->pose.x_m = x_m;
     out->pose.y_m = y_m;
     out->u.v_mps = gen->backward ? -speed_mps : speed_mps;
-    /* (x' y'' - y' x'') / |p'|^2, both in Q32.32. */
-    out->u.omega_radps = nsnt_q_div64((int64_t)dx * ddy - (int64_t)dy * ddx, (int64_t)speed_mps * speed_mps, 16u);
+    /* (x' y'' - y' x'') / |p'|^2, both in Q16.48 (each product below 2^62);
+     * halved together until |p'|^2 < 2^39, where nsnt_q_div64 is exact
+     * with 24 fraction bits. */
+    num = (int64_t)dx * ddy - (int64_t)dy * ddx;
+    den = (int64_t)speed_mps * speed_mps;
+    while (den >= ((int64_t)1 << 39)) {
+        num /= 2;
+        den /= 2;
+    }
+    out->u.omega_radps = nsnt_q_div64(num, den, 24u);
     return NSNT_OK;
 }
 

@@ -41,7 +41,7 @@ typedef struct {
 typedef struct {
     nsnt_ref_sample_q_t ref;
     nsnt_guidance_error_q_t e_N;
-    nsnt_twist_q_t phi;
+    nsnt_twist_q24_t phi; /* Q8.24 */
     nsnt_twist_q_t u0_raw;
     nsnt_twist_q_t u0_cmd;
     nsnt_q16_t scale;

@@ -30,8 +30,9 @@ nsnt_check_t nsnt_outer_loop_to_q(const nsnt_outer_loop_cfg_t *cfg, nsnt_outer_l
 /* Returns e_N = q_Nr - q_N (saturated). */
 nsnt_guidance_error_q_t nsnt_guidance_error_q(const nsnt_pose_q_t *q_Nr, const nsnt_pose_q_t *q_N);
 
-/* Returns Phi(e_N, t) of the configured law, like nsnt_outer_loop. */
-nsnt_twist_q_t nsnt_outer_loop_q(const nsnt_outer_loop_q_t *cfg, const nsnt_ref_sample_q_t *ref,
+/* Returns Phi(e_N, t) of the configured law, like nsnt_outer_loop, in
+ * Q8.24 (saturated at +-128: the cascade then reports it). */
+nsnt_twist_q24_t nsnt_outer_loop_q(const nsnt_outer_loop_q_t *cfg, const nsnt_ref_sample_q_t *ref,
                                  const nsnt_pose_q_t *q_N);
 
 #ifdef __cplusplus

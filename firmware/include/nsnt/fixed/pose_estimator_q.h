@@ -3,8 +3,8 @@
  * twin of nsnt/pose_estimator.h: the same predictor (odometry through the
  * chain, midpoint heading), the same latency-compensated complementary
  * filter with its widening gate, the same silence bookkeeping in integer
- * microseconds. Poses as nsnt_pose_q_t (heading Q8.24, position Q16.16),
- * gains in Q8.24, the position gate and its growth in Q16.16.
+ * microseconds. Poses as nsnt_pose_q_t (Q8.24), gains in Q8.24, the
+ * position gate in Q8.24 and its growth in Q16.16.
  */
 #ifndef NSNT_FIXED_POSE_ESTIMATOR_Q_H
 #define NSNT_FIXED_POSE_ESTIMATOR_Q_H
@@ -29,7 +29,7 @@ typedef struct {
     nsnt_tractor_q_t tractor;
     nsnt_q24_t gain_position;    /* K_p, Q8.24 */
     nsnt_q24_t gain_heading;     /* K_theta, Q8.24 */
-    nsnt_q16_t gate_position_m;  /* Q16.16 */
+    nsnt_q24_t gate_position_m;  /* Q8.24 */
     nsnt_q24_t gate_heading_rad; /* Q8.24 */
     nsnt_q16_t gate_growth_mps;  /* Q16.16 */
     uint32_t silence_timeout_us; /* [us] */

@@ -57,6 +57,12 @@ void nsnt_hal_host_set_telemetry_sink(nsnt_hal_host_telemetry_sink_t sink);
  * the same gains), keeping the stop ramp. Returns the check of cfg. */
 nsnt_check_t nsnt_hal_host_configure_wheel_loops(const nsnt_wheel_pi_cfg_t *cfg);
 
+/* Chooses the numeric core of the wheel PI loops (float after reset),
+ * kept across nsnt_hal_host_configure_wheel_loops; the control task's is
+ * nsnt_control_task_use_core. Returns nsnt_fast_loop_use_core's check once
+ * the loops are configured (then also from configure). */
+nsnt_check_t nsnt_hal_host_use_core(nsnt_core_t core);
+
 /* Sets the duration [s] of the fast loop's controlled stop (the ramp of
  * NSNT_REACT_RAMP_CUT faults), > 0; until set, such a fault cuts the drives
  * at the first step. Returns NSNT_ERR_STOP_RAMP for a bad duration. */

@@ -18,6 +18,9 @@
 
 extern "C" {
 #include "nsnt/status.h"
+extern "C" {
+#include "nsnt/fixed/core.h"
+}
 }
 
 #include <cstdint>
@@ -45,10 +48,16 @@ enum class Mode {
 // Returns "ideal" or "realistic".
 const char *mode_name(Mode mode);
 
+// Returns "float" or "fixed", the --core value and summary.json's "core".
+const char *core_name(nsnt_core_t core);
+
 struct RunOptions {
     // Ideal unless set: the exact-state loop, which needs none of the
     // realistic sections. nsnt-sim defaults to realistic (--ideal selects ideal).
     Mode mode = Mode::ideal;
+    // The firmware's numeric core (--core): its control task and, in
+    // realistic mode, its wheel loops.
+    nsnt_core_t core = NSNT_CORE_FLOAT;
     // Replaces sensors.seed (--seed); realistic mode only.
     std::optional<std::uint64_t> seed;
     // Paces every control period to the wall clock (--realtime); not owned; may be null.
@@ -115,6 +124,7 @@ struct RealisticStats {
 
 struct RunResult {
     Mode mode = Mode::ideal;
+    nsnt_core_t core = NSNT_CORE_FLOAT; // the numeric core the firmware ran
     bool completed = false;    // every period ran (false: init failed or the plant diverged)
     std::string stop_reason;   // why not, when !completed
     nsnt_check_t init_check{}; // what nsnt_control_task_init returned
