@@ -15,16 +15,16 @@ add_library(nsnt_core STATIC
   src/wheel_pi.c
   src/fast_loop.c
   src/pose_estimator.c
-  # the fixed-point twin (docs/fixed-point.md)
-  src/fixed/qmath.c
-  src/fixed/kinematics_q.c
-  src/fixed/cascade_q.c
-  src/fixed/outer_loop_q.c
-  src/fixed/velocity_scaling_q.c
-  src/fixed/reference_q.c
-  src/fixed/controller_q.c
-  src/fixed/pose_estimator_q.c
-  src/fixed/wheel_pi_q.c)
+  # the fixed-point twin (docs/fixed-point.md; headers in include/nsnt/fixed/)
+  src/qmath_q.c
+  src/kinematics_q.c
+  src/cascade_q.c
+  src/outer_loop_q.c
+  src/velocity_scaling_q.c
+  src/reference_q.c
+  src/controller_q.c
+  src/pose_estimator_q.c
+  src/wheel_pi_q.c)
 target_include_directories(nsnt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nsnt_core PUBLIC m)
 nsnt_firmware_warnings(nsnt_core)

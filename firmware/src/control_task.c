@@ -170,8 +170,7 @@ static nsnt_status_t kernel_compute(nsnt_control_task_t *task, const nsnt_contro
             in_q.q_N = nsnt_estimator_pose_q(&task->estimator_q);
         }
         (void)nsnt_controller_compute_step_q(&task->cfg_q, &task->ref_gen_q, task->step, &in_q, &out);
-        nsnt_controller_out_q_to_telemetry(&out, task->step, 1.0f / task->cfg.rate_hz, n, in->beta_rad, &in_q.q_N,
-                                           tm);
+        nsnt_controller_out_q_to_telemetry(&out, task->step, 1.0f / task->cfg.rate_hz, n, in->beta_rad, &in_q.q_N, tm);
         if (!in_q.finite) {
             tm->q_N = in->q_N; /* the reading as it was: missing or not finite */
         }

@@ -166,9 +166,9 @@ static float pi_step(nsnt_fast_loop_t *fl, int16_t right, float setpoint_radps, 
 #if NSNT_WITH_FIXED_CORE
     if (fl->core == NSNT_CORE_FIXED) {
         const int16_t finite = (int16_t)(nsnt_isfinite(setpoint_radps) && nsnt_isfinite(measured_radps));
-        const nsnt_q24_t v = nsnt_wheel_pi_step_limited_q(right ? &fl->pi_q_right : &fl->pi_q_left,
-                                                          nsnt_q16_from_float(setpoint_radps),
-                                                          nsnt_q16_from_float(measured_radps), drive_limit_sign, finite);
+        const nsnt_q24_t v =
+            nsnt_wheel_pi_step_limited_q(right ? &fl->pi_q_right : &fl->pi_q_left, nsnt_q16_from_float(setpoint_radps),
+                                         nsnt_q16_from_float(measured_radps), drive_limit_sign, finite);
         return nsnt_q24_to_float(v);
     }
 #endif

@@ -42,15 +42,15 @@ constexpr const char *kExitStatus = "exit status: 0 the run completed (see the v
 
 struct Args {
     std::string scenario;
-    std::optional<double> duration_s;  // --duration
-    std::string out_dir;               // --out
-    bool quiet = false;                // --quiet
-    bool ideal = false;                // --ideal
+    std::optional<double> duration_s;   // --duration
+    std::string out_dir;                // --out
+    bool quiet = false;                 // --quiet
+    bool ideal = false;                 // --ideal
     nsnt_core_t core = NSNT_CORE_FLOAT; // --core
-    bool realtime = false;             // --realtime
-    std::optional<std::uint64_t> seed; // --seed
-    LcmOptions lcm;                    // --lcm, --lcm-log
-    std::string can_log;               // --can-log
+    bool realtime = false;              // --realtime
+    std::optional<std::uint64_t> seed;  // --seed
+    LcmOptions lcm;                     // --lcm, --lcm-log
+    std::string can_log;                // --can-log
 };
 
 // Returns "" when text is a usable --out directory; else why not.

@@ -177,6 +177,7 @@ TEST(Cli, MalformedArgumentsExit2NamingTheCulprit) {
         {{ea, "--seed", "1.5"}, "--seed: must be a whole number in [0, 9007199254740992], got '1.5'"},
         {{ea, "--seed=9007199254740993"}, "--seed: must be a whole number in [0, 9007199254740992]"},
         {{ea, "--seed=x"}, "--seed: expected a number, got 'x'"},
+        {{ea, "--core", "fast"}, "--core: must be float or fixed, not \"fast\""},
         {{ea, "--seed"}, "nsnt-sim: --seed needs a value (N)\n"},
         {{ea, "--out"}, "nsnt-sim: --out needs a value (DIR)\n"},
         {{ea, "--out="}, "nsnt-sim: --out needs a value (DIR)\n"},
@@ -215,12 +216,14 @@ TEST(Cli, HelpExits0WithTheExplanations) {
             EXPECT_NE(out.find(line), std::string::npos) << flag << " lacks '" << line << "':\n" << out;
         }
         // The synopsis first, then what the command does; no CLI11 "REQUIRED" marks.
-        EXPECT_EQ(out.rfind("usage: nsnt-sim SCENARIO.yaml [--ideal] [--seed N] [--realtime] [--duration S] "
-                            "[--out DIR]\n"
-                            "                [--can-log FILE] [--quiet] [--lcm [URL]] [--lcm-log FILE]\n\nRuns the "
-                            "nsnt controller",
-                            0),
-                  0u)
+        EXPECT_EQ(
+            out.rfind(
+                "usage: nsnt-sim SCENARIO.yaml [--ideal] [--core float|fixed] [--seed N] [--realtime] "
+                "[--duration S]\n"
+                "                [--out DIR] [--can-log FILE] [--quiet] [--lcm [URL]] [--lcm-log FILE]\n\nRuns the "
+                "nsnt controller",
+                0),
+            0u)
             << out;
         EXPECT_EQ(out.find("REQUIRED"), std::string::npos) << out;
     }

@@ -16,7 +16,7 @@ help)
     for flag in --help -h; do
         sim $flag
         [ "$rc" -eq 0 ] || fail "$flag exited $rc"
-        head -n 1 "$work/out" | grep -q "^usage: nsnt-sim SCENARIO.yaml \[--ideal\] \[--seed N\]" ||
+        head -n 1 "$work/out" | grep -q "^usage: nsnt-sim SCENARIO.yaml \[--ideal\] \[--core float|fixed\] \[--seed N\]" ||
             fail "$flag does not open with the synopsis: $(head -n 3 "$work/out")"
         ! grep -q "REQUIRED" "$work/out" || fail "$flag marks an argument REQUIRED"
         grep -q "it the run is realistic" "$work/out" || fail "$flag does not say what realistic means"

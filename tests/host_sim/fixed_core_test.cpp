@@ -57,7 +57,8 @@ TEST_P(IdealAgainstFloat, GuidancePointWithinOneMillimetreAfterTheTransient) {
     double max_diff_m = 0.0;
     double max_diff_all_m = 0.0;
     for (std::size_t k = 0; k < f.samples.size(); ++k) {
-        const double d = std::hypot(f.samples[k].q_N.x_m - q.samples[k].q_N.x_m, f.samples[k].q_N.y_m - q.samples[k].q_N.y_m);
+        const double d =
+            std::hypot(f.samples[k].q_N.x_m - q.samples[k].q_N.x_m, f.samples[k].q_N.y_m - q.samples[k].q_N.y_m);
         max_diff_all_m = std::max(max_diff_all_m, d);
         if (f.samples[k].t_s >= from_s) {
             max_diff_m = std::max(max_diff_m, d);

@@ -65,6 +65,7 @@ TEST(Json, HoldsTheRunAsItWas) {
     ASSERT_TRUE(r.completed) << r.stop_reason;
     const nlohmann::json d = nlohmann::json::parse(nsnt::sim::summary_json(sc, r));
     EXPECT_EQ(d.at("mode"), "realistic");
+    EXPECT_EQ(d.at("core"), "float");
     EXPECT_EQ(d.at("seed").get<std::uint64_t>(), r.realistic.seed);
     EXPECT_EQ(d.at("periods").get<long>(), r.periods);
     EXPECT_EQ(d.at("n_trailers").get<std::size_t>(), sc.vehicle.size());
@@ -91,6 +92,7 @@ TEST(Json, HoldsTheRunAsItWas) {
                                            "scenario",
                                            "mode",
                                            "seed",
+                                           "core",
                                            "duration_s",
                                            "rate_hz",
                                            "plant_step_s",

@@ -41,13 +41,13 @@ struct FloatCore {
     // |u0 - u0_exact| <= ||prod J^-1|| (cascade_abs + cascade_rel |phi|)
     static constexpr double cascade_abs = 0.0;
     static constexpr double cascade_rel = 2.0e-6;
-    static constexpr double phi = 2.0e-6;              // [rad/s, m/s]
-    static constexpr double wheels = 2.0e-5;           // [rad/s]
-    static constexpr double ref_pos = 2.0e-6;          // [m]
-    static constexpr double ref_theta = 1.0e-6;        // heading error x speed [rad m/s]
-    static constexpr double ref_vel = 1.0e-6;          // v error, omega error x speed [m/s, rad m/s^2]
-    static constexpr double pi_volt = 1.0e-4;          // [V] after 2000 steps
-    static constexpr double predict_pos = 1.0e-5;      // [m] after 100 predictions
+    static constexpr double phi = 2.0e-6;         // [rad/s, m/s]
+    static constexpr double wheels = 2.0e-5;      // [rad/s]
+    static constexpr double ref_pos = 2.0e-6;     // [m]
+    static constexpr double ref_theta = 1.0e-6;   // heading error x speed [rad m/s]
+    static constexpr double ref_vel = 1.0e-6;     // v error, omega error x speed [m/s, rad m/s^2]
+    static constexpr double pi_volt = 1.0e-4;     // [V] after 2000 steps
+    static constexpr double predict_pos = 1.0e-5; // [m] after 100 predictions
 
     static void cascade(const nsnt_chain_t &c, const float *beta, Twist phi, Twist *out)
     {
@@ -63,8 +63,7 @@ struct FloatCore {
     }
     static void scale(const nsnt_tractor_t &t, Twist u0, Twist *u0s, double *s, double *wr, double *wl)
     {
-        const nsnt_scaled_command_t c =
-            nsnt_velocity_scale(&t, {static_cast<float>(u0.w), static_cast<float>(u0.v)});
+        const nsnt_scaled_command_t c = nsnt_velocity_scale(&t, {static_cast<float>(u0.w), static_cast<float>(u0.v)});
         *u0s = {c.u0s.omega_radps, c.u0s.v_mps};
         *s = c.scale;
         *wr = c.wheels.right_radps;
@@ -221,7 +220,8 @@ struct FixedCore {
     }
 };
 
-template <typename Core> class Kernels : public ::testing::Test {};
+template <typename Core>
+class Kernels : public ::testing::Test {};
 using Cores = ::testing::Types<FloatCore, FixedCore>;
 TYPED_TEST_SUITE(Kernels, Cores);
 
@@ -275,7 +275,8 @@ TYPED_TEST(Kernels, CascadeMatchesDoubleWithinItsFormatTimesTheGain)
             worst_gain = std::max(worst_gain, gain);
         }
     }
-    std::printf("%s cascade: worst |u0 - u0_double| is %.3g of its bound (sum of partial gains) %.3g + gain %.3g |phi|, gains up to %.0f\n",
+    std::printf("%s cascade: worst |u0 - u0_double| is %.3g of its bound (sum of partial gains) %.3g + gain %.3g "
+                "|phi|, gains up to %.0f\n",
                 TypeParam::name, worst, TypeParam::cascade_abs, TypeParam::cascade_rel, worst_gain);
     EXPECT_LT(worst, 1.0);
 }
@@ -373,13 +374,38 @@ TYPED_TEST(Kernels, ReferenceMatchesDoubleOverAThousandSeconds)
         // Near the slowest points the heading is ill-conditioned (an error
         // of the velocity vector over the speed): weighted by the speed.
         worst_th = std::max(worst_th, std::fabs(q[0] - th) * sp);
-        worst_vel = std::max({worst_vel, std::fabs(u[1] + sp), std::fabs(u[0] - (dx * ddy - dy * ddx) / (sp * sp)) * sp});
+        worst_vel =
+            std::max({worst_vel, std::fabs(u[1] + sp), std::fabs(u[0] - (dx * ddy - dy * ddx) / (sp * sp)) * sp});
     }
     std::printf("%s reference (EA, 1000 s): worst position %.3g m, heading x speed %.3g, velocity %.3g\n",
                 TypeParam::name, worst_pos, worst_th, worst_vel);
     EXPECT_LT(worst_pos, TypeParam::ref_pos);
     EXPECT_LT(worst_th, TypeParam::ref_theta);
     EXPECT_LT(worst_vel, TypeParam::ref_vel);
+}
+
+TYPED_TEST(Kernels, LineReferenceMatchesDoubleOverAThousandSeconds)
+{
+    nsnt_ref_cfg_t line{};
+    line.kind = NSNT_REF_LINE;
+    line.direction = NSNT_DIR_FORWARD;
+    line.line = {-2.0f, 1.0f, 0.3f, 0.07f};
+    double worst_pos = 0, worst_th = 0;
+    double q[3], u[2];
+    for (uint32_t k = 0; k < 100000u; k += 7u) {
+        ASSERT_TRUE(TypeParam::reference(line, 100.0f, k == 0u ? 0u : k, q, u));
+        const double t = k / 100.0;
+        const double x = -2.0 + 0.07 * t * std::cos(0.3), y = 1.0 + 0.07 * t * std::sin(0.3);
+        worst_pos = std::max({worst_pos, std::fabs(q[1] - x), std::fabs(q[2] - y)});
+        worst_th = std::max(worst_th, std::fabs(q[0] - 0.3));
+        EXPECT_NEAR(u[1], 0.07, 1e-6);
+        EXPECT_NEAR(u[0], 0.0, 1e-6);
+    }
+    std::printf("%s line reference (70 m, 1000 s): worst position %.3g m, heading %.3g rad\n", TypeParam::name,
+                worst_pos, worst_th);
+    // Float: t = k dt in float (24 bits of 1000 s); fixed: the advance per period in Q32.32.
+    EXPECT_LT(worst_pos, 2.0e-5);
+    EXPECT_LT(worst_th, 1.0e-6);
 }
 
 TYPED_TEST(Kernels, WheelPiMatchesDoubleOverTwoSeconds)
@@ -434,7 +460,8 @@ TYPED_TEST(Kernels, PredictorMatchesDoubleOverOneSecond)
     Twist u{0.05 * (wr - wl) / 0.3, 0.5 * 0.05 * (wr + wl)};
     for (int i = 0; i < 3; ++i) {
         const double c = std::cos(static_cast<double>(beta[i])), s = std::sin(static_cast<double>(beta[i]));
-        u = {-(static_cast<double>(Lh[i]) / L[i]) * c * u.w + s / L[i] * u.v, static_cast<double>(Lh[i]) * s * u.w + c * u.v};
+        u = {-(static_cast<double>(Lh[i]) / L[i]) * c * u.w + s / L[i] * u.v,
+             static_cast<double>(Lh[i]) * s * u.w + c * u.v};
     }
     double th = start.theta_rad, x = start.x_m, y = start.y_m;
     for (int k = 0; k < 100; ++k) {

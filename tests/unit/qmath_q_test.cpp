@@ -23,8 +23,14 @@ constexpr double kSinCosBound = 1.0e-7;
 constexpr double kAtan2Bound = 1.0e-7;
 constexpr double kMagnitudeRelBound = 2.0e-8;
 
-double q24(int32_t x) { return x / kQ24; }
-double q16(int32_t x) { return x / kQ16; }
+double q24(int32_t x)
+{
+    return x / kQ24;
+}
+double q16(int32_t x)
+{
+    return x / kQ16;
+}
 
 TEST(QMath, SinCosOfAnyQ24AngleWithinTheBound)
 {

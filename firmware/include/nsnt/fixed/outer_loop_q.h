@@ -33,7 +33,7 @@ nsnt_guidance_error_q_t nsnt_guidance_error_q(const nsnt_pose_q_t *q_Nr, const n
 /* Returns Phi(e_N, t) of the configured law, like nsnt_outer_loop, in
  * Q8.24 (saturated at +-128: the cascade then reports it). */
 nsnt_twist_q24_t nsnt_outer_loop_q(const nsnt_outer_loop_q_t *cfg, const nsnt_ref_sample_q_t *ref,
-                                 const nsnt_pose_q_t *q_N);
+                                   const nsnt_pose_q_t *q_N);
 
 #ifdef __cplusplus
 }

@@ -27,15 +27,15 @@
 extern "C" {
 #endif
 
-typedef int32_t nsnt_q16_t;  /* Q16.16 */
-typedef int32_t nsnt_q24_t;  /* Q8.24 (IQ24) */
+typedef int32_t nsnt_q16_t;   /* Q16.16 */
+typedef int32_t nsnt_q24_t;   /* Q8.24 (IQ24) */
 typedef uint32_t nsnt_turn_t; /* an angle as a fraction of a turn, 2^32 to the turn, modulo one turn */
 
-#define NSNT_Q16_ONE   65536L      /* 1.0 in Q16.16 */
-#define NSNT_Q24_ONE   16777216L   /* 1.0 in Q8.24 */
-#define NSNT_Q_MAX     2147483647L /* the saturation bound of both formats [LSB] */
-#define NSNT_Q24_PI    52707179L   /* pi in Q8.24 */
-#define NSNT_Q24_TWO_PI 105414357L /* 2 pi in Q8.24 */
+#define NSNT_Q16_ONE    65536L      /* 1.0 in Q16.16 */
+#define NSNT_Q24_ONE    16777216L   /* 1.0 in Q8.24 */
+#define NSNT_Q_MAX      2147483647L /* the saturation bound of both formats [LSB] */
+#define NSNT_Q24_PI     52707179L   /* pi in Q8.24 */
+#define NSNT_Q24_TWO_PI 105414357L  /* 2 pi in Q8.24 */
 
 /* Returns v saturated to +-NSNT_Q_MAX. */
 int32_t nsnt_q_sat(int64_t v);

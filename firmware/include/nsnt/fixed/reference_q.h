@@ -21,19 +21,19 @@ extern "C" {
 
 typedef struct {
     nsnt_ref_kind_t kind;
-    int16_t backward;            /* 1: the body faces against the direction of travel */
-    nsnt_q24_t cx_m, cy_m;       /* Lissajous centre [m], Q8.24 */
-    nsnt_q24_t ax_m, ay_m;       /* amplitudes [m], Q8.24 */
-    nsnt_q24_t ax_wx, ay_wy;     /* a w [m/s], Q8.24 */
-    nsnt_q24_t ax_wx2, ay_wy2;   /* a w^2 [m/s^2], Q8.24 */
+    int16_t backward;               /* 1: the body faces against the direction of travel */
+    nsnt_q24_t cx_m, cy_m;          /* Lissajous centre [m], Q8.24 */
+    nsnt_q24_t ax_m, ay_m;          /* amplitudes [m], Q8.24 */
+    nsnt_q24_t ax_wx, ay_wy;        /* a w [m/s], Q8.24 */
+    nsnt_q24_t ax_wx2, ay_wy2;      /* a w^2 [m/s^2], Q8.24 */
     nsnt_turn_t px_turns, py_turns; /* phases as turns */
-    uint64_t step_turns_x;       /* wx / rate, 2^64 to the turn (nsnt_ref_gen_t) */
+    uint64_t step_turns_x;          /* wx / rate, 2^64 to the turn (nsnt_ref_gen_t) */
     uint64_t step_turns_y;
-    nsnt_q24_t x0_m, y0_m;       /* line start [m], Q8.24 */
+    nsnt_q24_t x0_m, y0_m;               /* line start [m], Q8.24 */
     nsnt_q24_t line_dx_mps, line_dy_mps; /* line velocity [m/s], Q8.24 */
     int64_t line_dx_q32, line_dy_q32;    /* line advance per period [m], Q32.32 */
-    nsnt_q24_t min_speed_mps;    /* NSNT_REF_MIN_SPEED_MPS, Q8.24 */
-    nsnt_q24_t theta_last_rad;   /* heading of the previous sample */
+    nsnt_q24_t min_speed_mps;            /* NSNT_REF_MIN_SPEED_MPS, Q8.24 */
+    nsnt_q24_t theta_last_rad;           /* heading of the previous sample */
     int16_t has_last;
 } nsnt_ref_gen_q_t;
 

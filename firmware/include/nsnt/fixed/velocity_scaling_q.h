@@ -17,10 +17,10 @@ extern "C" {
 #endif
 
 typedef struct {
-    nsnt_q24_t half_track_m;         /* b / 2 [m], Q8.24 */
-    nsnt_q16_t inv_radius_pm;        /* 1 / r [1/m], Q16.16 */
-    nsnt_q24_t half_radius_m;        /* r / 2 [m], Q8.24 */
-    nsnt_q16_t radius_per_track;     /* r / b [-], Q16.16 */
+    nsnt_q24_t half_track_m;          /* b / 2 [m], Q8.24 */
+    nsnt_q16_t inv_radius_pm;         /* 1 / r [1/m], Q16.16 */
+    nsnt_q24_t half_radius_m;         /* r / 2 [m], Q8.24 */
+    nsnt_q16_t radius_per_track;      /* r / b [-], Q16.16 */
     nsnt_q16_t max_wheel_speed_radps; /* omega_m, Q16.16; 0: no scaling */
 } nsnt_tractor_q_t;
 

@@ -125,11 +125,11 @@ struct RealisticStats {
 struct RunResult {
     Mode mode = Mode::ideal;
     nsnt_core_t core = NSNT_CORE_FLOAT; // the numeric core the firmware ran
-    bool completed = false;    // every period ran (false: init failed or the plant diverged)
-    std::string stop_reason;   // why not, when !completed
-    nsnt_check_t init_check{}; // what nsnt_control_task_init returned
-    long periods = 0;          // periods simulated
-    double plant_step_s = 0.0; // RK4 step [s]
+    bool completed = false;             // every period ran (false: init failed or the plant diverged)
+    std::string stop_reason;            // why not, when !completed
+    nsnt_check_t init_check{};          // what nsnt_control_task_init returned
+    long periods = 0;                   // periods simulated
+    double plant_step_s = 0.0;          // RK4 step [s]
     Metrics metrics;
     double wall_time_s = 0.0;
     double real_time_factor = 0.0;     // simulated time / wall time

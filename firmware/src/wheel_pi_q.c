@@ -6,8 +6,8 @@
 nsnt_check_t nsnt_wheel_pi_cfg_to_q(const nsnt_wheel_pi_cfg_t *cfg, nsnt_wheel_pi_cfg_q_t *out)
 {
     const float ki_dt = cfg->ki_V_per_rad * cfg->dt_s;
-    if (!nsnt_q16_holds(cfg->kp_V_per_radps) || nsnt_q16_from_float(cfg->kp_V_per_radps) == 0 ||
-        !(ki_dt < 0.5f) || !nsnt_q24_holds(cfg->out_max_V) || nsnt_q24_from_float(cfg->out_max_V) == 0) {
+    if (!nsnt_q16_holds(cfg->kp_V_per_radps) || nsnt_q16_from_float(cfg->kp_V_per_radps) == 0 || !(ki_dt < 0.5f) ||
+        !nsnt_q24_holds(cfg->out_max_V) || nsnt_q24_from_float(cfg->out_max_V) == 0) {
         return nsnt_check_make(NSNT_ERR_Q_RANGE, 0u, NSNT_WARN_NONE);
     }
     out->kp_V_per_radps = nsnt_q16_from_float(cfg->kp_V_per_radps);

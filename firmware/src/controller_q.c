@@ -108,7 +108,7 @@ nsnt_status_t nsnt_controller_compute_step_q(const nsnt_controller_cfg_q_t *cfg,
         return out->status;
     }
 
-    out->phi = nsnt_outer_loop_q(&cfg->outer, &out->ref, &in->q_N);                /* outer loop */
+    out->phi = nsnt_outer_loop_q(&cfg->outer, &out->ref, &in->q_N);                 /* outer loop */
     saturated = nsnt_cascade_chain_q(&cfg->model, in->beta_rad, out->phi, u_chain); /* eq. (20)/(29) */
     out->u0_raw = u_chain[0];
     scaled = nsnt_velocity_scale_q(&cfg->tractor, out->u0_raw); /* wheel limits */

@@ -3,7 +3,6 @@
 
 #include <stddef.h>
 
-
 /* Returns 1 when v converts to Q16.16 without saturating and not to 0. */
 static int16_t q16_fits(float v)
 {

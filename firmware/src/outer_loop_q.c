@@ -66,7 +66,7 @@ static body_error_q_t body_error(const nsnt_ref_sample_q_t *ref, const nsnt_pose
 }
 
 static nsnt_twist_q24_t phi_samson(const nsnt_outer_loop_q_t *g, const nsnt_ref_sample_q_t *ref,
-                                 const nsnt_pose_q_t *q_N)
+                                   const nsnt_pose_q_t *q_N)
 {
     const body_error_q_t e = body_error(ref, q_N);
     const nsnt_q24_t w_r = ref->u.omega_radps;
@@ -92,7 +92,7 @@ static nsnt_twist_q24_t phi_samson(const nsnt_outer_loop_q_t *g, const nsnt_ref_
 }
 
 static nsnt_twist_q24_t phi_kanayama(const nsnt_outer_loop_q_t *g, const nsnt_ref_sample_q_t *ref,
-                                   const nsnt_pose_q_t *q_N)
+                                     const nsnt_pose_q_t *q_N)
 {
     const body_error_q_t e = body_error(ref, q_N);
     const nsnt_q24_t w_r = ref->u.omega_radps;
@@ -112,7 +112,7 @@ static nsnt_twist_q24_t phi_kanayama(const nsnt_outer_loop_q_t *g, const nsnt_re
 }
 
 nsnt_twist_q24_t nsnt_outer_loop_q(const nsnt_outer_loop_q_t *cfg, const nsnt_ref_sample_q_t *ref,
-                                 const nsnt_pose_q_t *q_N)
+                                   const nsnt_pose_q_t *q_N)
 {
     const nsnt_twist_q24_t zero = {0, 0};
     switch (cfg->law) {

@@ -22,6 +22,16 @@ static int16_t all_q16(const float *v, uint16_t n)
     return 1;
 }
 
+/* Returns x (|x| < 32768) in Q32.32: its Q16.16 part and the remainder's,
+ * each through 32 bits (a float to 64-bit conversion takes a double
+ * routine on some targets). Boundary. */
+static int64_t q32_from_float(float x)
+{
+    const nsnt_q16_t high = nsnt_q16_from_float(x);
+    const float rest = x - nsnt_q16_to_float(high); /* |rest| <= 2^-17 */
+    return (int64_t)high * 65536 + (int64_t)nsnt_q16_from_float(rest * 65536.0f);
+}
+
 nsnt_check_t nsnt_ref_gen_to_q(const nsnt_ref_gen_t *gen, nsnt_ref_gen_q_t *out)
 {
     static const nsnt_ref_gen_q_t zero_state;
@@ -37,10 +47,16 @@ nsnt_check_t nsnt_ref_gen_to_q(const nsnt_ref_gen_t *gen, nsnt_ref_gen_q_t *out)
     if (c->kind == NSNT_REF_LISSAJOUS) {
         const nsnt_lissajous_t *l = &c->lissajous;
         /* Every value in Q8.24: x256 tested against Q16.16's bound. */
-        const float v[10] = {256.0f * (fabsf(l->cx_m) + fabsf(l->ax_m)), 256.0f * (fabsf(l->cy_m) + fabsf(l->ay_m)),
-                             0.0f, 0.0f, 256.0f * l->ax_m * l->wx_radps, 256.0f * l->ay_m * l->wy_radps,
-                             256.0f * l->ax_m * l->wx_radps * l->wx_radps, 256.0f * l->ay_m * l->wy_radps * l->wy_radps,
-                             l->px_rad * 256.0f, l->py_rad * 256.0f};
+        const float v[10] = {256.0f * (fabsf(l->cx_m) + fabsf(l->ax_m)),
+                             256.0f * (fabsf(l->cy_m) + fabsf(l->ay_m)),
+                             0.0f,
+                             0.0f,
+                             256.0f * l->ax_m * l->wx_radps,
+                             256.0f * l->ay_m * l->wy_radps,
+                             256.0f * l->ax_m * l->wx_radps * l->wx_radps,
+                             256.0f * l->ay_m * l->wy_radps * l->wy_radps,
+                             l->px_rad * 256.0f,
+                             l->py_rad * 256.0f};
         const float speed2 = (v[4] * v[4] + v[5] * v[5]) * (1.0f / 65536.0f);
         /* The phases go through Q8.24 (|p| < 128 rad: the x16 above tests
          * it against the Q16.16 bound). */
@@ -65,16 +81,16 @@ nsnt_check_t nsnt_ref_gen_to_q(const nsnt_ref_gen_t *gen, nsnt_ref_gen_q_t *out)
         const float v[4] = {256.0f * l->x0_m, 256.0f * l->y0_m, 256.0f * p0.dx_mps, 256.0f * p0.dy_mps};
         const float step_x_m = p0.dx_mps * gen->dt_s;
         const float step_y_m = p0.dy_mps * gen->dt_s;
-        if (!all_q16(v, 4u) || !(l->speed_mps < REF_Q_MAX_SPEED_MPS) || !(gen->dt_s > 0.0f)) {
+        if (!all_q16(v, 4u) || !(l->speed_mps < REF_Q_MAX_SPEED_MPS) || !(gen->dt_s > 0.0f) ||
+            !nsnt_q16_holds(step_x_m) || !nsnt_q16_holds(step_y_m)) {
             return nsnt_check_make(NSNT_ERR_Q_RANGE, 0u, NSNT_WARN_NONE);
         }
         out->x0_m = nsnt_q24_from_float(l->x0_m);
         out->y0_m = nsnt_q24_from_float(l->y0_m);
         out->line_dx_mps = nsnt_q24_from_float(p0.dx_mps);
         out->line_dy_mps = nsnt_q24_from_float(p0.dy_mps);
-        /* Q32.32 of the advance per period (below 2^30 m for any speed < 128 m/s at any rate above 2^-23 Hz). */
-        out->line_dx_q32 = (int64_t)(step_x_m * 4294967296.0f);
-        out->line_dy_q32 = (int64_t)(step_y_m * 4294967296.0f);
+        out->line_dx_q32 = q32_from_float(step_x_m);
+        out->line_dy_q32 = q32_from_float(step_y_m);
     }
     return nsnt_check_make(NSNT_OK, 0u, NSNT_WARN_NONE);
 }
@@ -83,7 +99,7 @@ nsnt_check_t nsnt_ref_gen_to_q(const nsnt_ref_gen_t *gen, nsnt_ref_gen_q_t *out)
 static nsnt_turn_t phase_turns(uint64_t step_turns, uint32_t step, nsnt_turn_t phase)
 {
     const uint64_t turns = step_turns * (uint64_t)step; /* modulo 2^64: the fraction of a turn */
-    return (nsnt_turn_t)(turns >> 32u) + phase;          /* modulo 2^32 */
+    return (nsnt_turn_t)(turns >> 32u) + phase;         /* modulo 2^32 */
 }
 
 nsnt_status_t nsnt_ref_sample_step_q(nsnt_ref_gen_q_t *gen, uint32_t step, nsnt_ref_sample_q_t *out)

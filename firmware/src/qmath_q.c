@@ -1,4 +1,4 @@
-/* qmath.c - saturating fixed-point arithmetic, square root and trigonometry
+/* qmath_q.c - saturating fixed-point arithmetic, square root and trigonometry
  * of the fixed core, in integers only (formats: nsnt/fixed/qmath.h). */
 #include "nsnt/fixed/qmath.h"
 
@@ -139,19 +139,19 @@ nsnt_turn_t nsnt_q24_to_turns(nsnt_q24_t angle_rad)
 }
 
 /* pi in Q2.30, as a 64-bit constant (it exceeds 2^31). */
-#define PI_Q30 3373259426LL
+#define PI_Q30     3373259426LL
 #define TWO_PI_Q30 6746518852LL
 
 /* Taylor coefficients in Q2.30 (1/k! with its sign). */
-#define S3 (-178956971LL)
-#define S5 8947849LL
-#define S7 (-213044LL)
-#define S9 2959LL
-#define C2 (-536870912LL)
-#define C4 44739243LL
-#define C6 (-1491308LL)
-#define C8 26631LL
-#define C10 (-296LL)
+#define S3      (-178956971LL)
+#define S5      8947849LL
+#define S7      (-213044LL)
+#define S9      2959LL
+#define C2      (-536870912LL)
+#define C4      44739243LL
+#define C6      (-1491308LL)
+#define C8      26631LL
+#define C10     (-296LL)
 #define ONE_Q30 1073741824LL
 
 /* Returns a b 2^-30 of two Q2.30 values, rounded. */
@@ -223,7 +223,7 @@ nsnt_q24_t nsnt_q_sinc(nsnt_q24_t x_rad)
 static const int32_t cordic_atan_q30[31] = {
     843314857, 497837829, 263043837, 133525159, 67021687, 33543516, 16775851, 8388437, 4194283, 2097149, 1048576,
     524288,    262144,    131072,    65536,     32768,    16384,    8192,     4096,    2048,    1024,    512,
-    256,       128,       64,        32,        16,       8,        4,       2,       1};
+    256,       128,       64,        32,        16,       8,        4,        2,       1};
 
 /* 1 / prod sqrt(1 + 2^-2i), i = 0..30: the CORDIC gain's inverse, Q2.30. */
 #define CORDIC_INV_GAIN_Q30 652032874LL

@@ -142,8 +142,8 @@ static nsnt_pose_q_t interpolate(const nsnt_stamped_pose_q_t *older, const nsnt_
     const nsnt_q24_t f =
         (span_us > 0) ? nsnt_q_div(nsnt_clock_elapsed(t_us, older->t_us), span_us, 24u) : (nsnt_q24_t)NSNT_Q24_ONE;
     nsnt_pose_q_t p;
-    p.theta_rad = nsnt_q_add(older->pose.theta_rad,
-                             nsnt_q_mul(f, nsnt_q_sub(newer->pose.theta_rad, older->pose.theta_rad), 24u));
+    p.theta_rad =
+        nsnt_q_add(older->pose.theta_rad, nsnt_q_mul(f, nsnt_q_sub(newer->pose.theta_rad, older->pose.theta_rad), 24u));
     p.x_m = nsnt_q_add(older->pose.x_m, nsnt_q_mul(f, nsnt_q_sub(newer->pose.x_m, older->pose.x_m), 24u));
     p.y_m = nsnt_q_add(older->pose.y_m, nsnt_q_mul(f, nsnt_q_sub(newer->pose.y_m, older->pose.y_m), 24u));
     return p;
