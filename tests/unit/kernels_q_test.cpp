@@ -110,6 +110,22 @@ struct FloatCore {
         pose[1] = p.x_m;
         pose[2] = p.y_m;
     }
+    // First fix at start, one still period, then z fused at the newest stamp.
+    static nsnt_fuse_result_t fuse(const nsnt_estimator_cfg_t &cfg, const nsnt_pose_t &start, const nsnt_pose_t &z,
+                                   double *pose)
+    {
+        static nsnt_estimator_t est;
+        nsnt_estimator_init(&est, &cfg, 0u);
+        nsnt_estimator_fuse(&est, &start, 0u);
+        const float beta[NSNT_MAX_TRAILERS] = {};
+        nsnt_estimator_predict(&est, 10000u, {0.0f, 0.0f}, beta);
+        const nsnt_fuse_result_t r = nsnt_estimator_fuse(&est, &z, 10000u);
+        const nsnt_pose_t p = nsnt_estimator_pose(&est);
+        pose[0] = p.theta_rad;
+        pose[1] = p.x_m;
+        pose[2] = p.y_m;
+        return r;
+    }
 };
 
 // The fixed core: configuration converted at init, inputs and outputs at the call.
@@ -217,6 +233,25 @@ struct FixedCore {
         pose[0] = nsnt_q24_to_float(p.theta_rad);
         pose[1] = p.x_m / 16777216.0;
         pose[2] = p.y_m / 16777216.0;
+    }
+    static nsnt_fuse_result_t fuse(const nsnt_estimator_cfg_t &cfg, const nsnt_pose_t &start, const nsnt_pose_t &z,
+                                   double *pose)
+    {
+        nsnt_estimator_cfg_q_t cq;
+        EXPECT_EQ(nsnt_estimator_cfg_to_q(&cfg, &cq).status, NSNT_OK);
+        static nsnt_estimator_q_t est;
+        nsnt_estimator_init_q(&est, &cq, 0u);
+        const nsnt_pose_q_t s0 = nsnt_pose_to_q(&start);
+        nsnt_estimator_fuse_q(&est, &s0, 0u, 1);
+        const nsnt_q24_t beta[NSNT_MAX_TRAILERS] = {};
+        nsnt_estimator_predict_q(&est, 10000u, {0, 0}, beta, 1);
+        const nsnt_pose_q_t zq = nsnt_pose_to_q(&z);
+        const nsnt_fuse_result_t r = nsnt_estimator_fuse_q(&est, &zq, 10000u, 1);
+        const nsnt_pose_q_t p = nsnt_estimator_pose_q(&est);
+        pose[0] = p.theta_rad / 16777216.0;
+        pose[1] = p.x_m / 16777216.0;
+        pose[2] = p.y_m / 16777216.0;
+        return r;
     }
 };
 
@@ -433,7 +468,7 @@ TYPED_TEST(Kernels, WheelPiMatchesDoubleOverTwoSeconds)
     EXPECT_LT(std::fabs(got - out), TypeParam::pi_volt);
 }
 
-TYPED_TEST(Kernels, PredictorMatchesDoubleOverOneSecond)
+nsnt_estimator_cfg_t ea_estimator_cfg()
 {
     nsnt_estimator_cfg_t cfg{};
     cfg.chain.n_trailers = 3;
@@ -451,6 +486,46 @@ TYPED_TEST(Kernels, PredictorMatchesDoubleOverOneSecond)
     cfg.silence_timeout_s = 5.0f;
     cfg.compensate_latency = 1;
     cfg.period_us = 10000u;
+    return cfg;
+}
+
+TYPED_TEST(Kernels, FusionAppliesTheGainsAndTheGateLikeDouble)
+{
+    const nsnt_estimator_cfg_t cfg = ea_estimator_cfg();
+    const nsnt_pose_t start{0.5f, 0.1f, -0.2f};
+    std::mt19937 rng(27);
+    std::uniform_real_distribution<float> d(-0.03f, 0.03f);
+    double worst = 0.0;
+    int accepted = 0, gated = 0;
+    for (int k = 0; k < 200; ++k) {
+        const nsnt_pose_t z{start.theta_rad + 5.0f * d(rng), start.x_m + d(rng), start.y_m + d(rng)};
+        double pose[3] = {0.0, 0.0, 0.0};
+        const nsnt_fuse_result_t r = TypeParam::fuse(cfg, start, z, pose);
+        const double dx = static_cast<double>(z.x_m) - start.x_m, dy = static_cast<double>(z.y_m) - start.y_m;
+        const double dth = static_cast<double>(z.theta_rad) - start.theta_rad;
+        // The gate 10 ms after the fix: 0.03 m + 0.01 m/s x 0.01 s, heading scaled alike.
+        const double gate_m = 0.03 + 0.01 * 0.01, gate_rad = 0.15 * gate_m / 0.03;
+        const bool inside = std::hypot(dx, dy) <= gate_m && std::fabs(dth) <= gate_rad;
+        if (std::fabs(std::hypot(dx, dy) - gate_m) < 1e-6 || std::fabs(std::fabs(dth) - gate_rad) < 1e-6)
+            continue; // on the gate's edge either answer is right
+        ASSERT_EQ(r, inside ? NSNT_FUSE_ACCEPTED : NSNT_FUSE_GATED) << k;
+        ++(inside ? accepted : gated);
+        // Accepted at the newest pose: a share K of the innovation, nothing moved otherwise.
+        const double kp = inside ? 0.05 : 0.0, kt = inside ? 0.03 : 0.0;
+        worst = std::max({worst, std::fabs(pose[0] - (start.theta_rad + kt * dth)),
+                          std::fabs(pose[1] - (start.x_m + kp * dx)), std::fabs(pose[2] - (start.y_m + kp * dy))});
+    }
+    std::printf("%s fusion: worst pose error %.3g (bound %.3g)\n", TypeParam::name, worst,
+                TypeParam::predict_pos / 20.0);
+    EXPECT_LT(worst, TypeParam::predict_pos / 20.0);
+    EXPECT_GT(accepted, 20);
+    EXPECT_GT(gated, 20);
+}
+
+TYPED_TEST(Kernels, PredictorMatchesDoubleOverOneSecond)
+{
+    const nsnt_estimator_cfg_t cfg = ea_estimator_cfg();
+    const float L[3] = {0.229f, 0.229f, 0.229f}, Lh[3] = {0.048f, 0.048f, 0.032f};
     const float beta[3] = {0.2f, -0.1f, 0.3f};
     const nsnt_pose_t start{0.5f, 0.1f, -0.2f};
     const double wr = 3.0, wl = 2.0;
