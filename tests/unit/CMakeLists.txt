@@ -38,3 +38,16 @@ target_link_libraries(fault_policy_host_test PRIVATE nsnt_task nsnt_hal_host)
 # precision beside the float core (one test body, a bound per format).
 nsnt_unit_test(qmath_q_test qmath_q_test.cpp)
 nsnt_unit_test(kernels_q_test kernels_q_test.cpp)
+
+# The core built without the float core (an integer-only part): its own copy
+# of the firmware sources and the host backend, with NSNT_WITH_FLOAT_CORE=0.
+get_target_property(nsnt_core_sources nsnt_core SOURCES)
+list(TRANSFORM nsnt_core_sources PREPEND ${NSNT_SOURCE_DIR}/firmware/)
+add_executable(fixed_only_build_test fixed_only_build_test.cpp ${nsnt_core_sources}
+  ${NSNT_SOURCE_DIR}/firmware/src/control_task.c ${NSNT_SOURCE_DIR}/hal/host/hal_host.c)
+target_compile_definitions(fixed_only_build_test PRIVATE NSNT_WITH_FLOAT_CORE=0)
+target_include_directories(fixed_only_build_test PRIVATE ${NSNT_SOURCE_DIR}/firmware/include
+  ${NSNT_SOURCE_DIR}/hal/host/include)
+target_link_libraries(fixed_only_build_test PRIVATE GTest::gtest_main m)
+nsnt_host_warnings(fixed_only_build_test)
+gtest_discover_tests(fixed_only_build_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
