@@ -4,10 +4,11 @@
  *
  * Two formats, both in int32_t (docs/fixed-point.md gives every signal's):
  *   Q16.16 (nsnt_q16_t): 16 integer bits, resolution 2^-16 = 1.5e-5, range
- *     +-32768 - positions [m], velocities [m/s, rad/s], gains, matrix entries,
- *     wheel speeds, voltages;
+ *     +-32768 - gains, the omega row of J^-1, the cascade's output u_0,
+ *     wheel speeds;
  *   Q8.24 (nsnt_q24_t, TI's IQ24): resolution 2^-24 = 6.0e-8, range +-128 -
- *     angles [rad], sin and cos, dimensionless fractions.
+ *     angles [rad], positions [m], the reference, Phi, sin and cos,
+ *     fractions, the wheel PI's voltage.
  * Every operation rounds to nearest and SATURATES at +-(2^31 - 1) LSB
  * instead of wrapping; a result at that bound is taken as saturated
  * (nsnt_q_saturated) by the stages that must report it. Angles as fractions
