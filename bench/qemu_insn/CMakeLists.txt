@@ -11,29 +11,27 @@ set_target_properties(nsnt_insn_count PROPERTIES C_STANDARD 11 C_VISIBILITY_PRES
 target_compile_options(nsnt_insn_count PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Werror)
 
 # nsnt-bench-insn (not built by default, not a test): builds the bench images
-# of ports/arm_mps2 for the Cortex-M4F and the Cortex-M3 with the core
-# NSNT_BENCH_CORE selects, and prints the instructions per period of each
-# with the breakdown per module and function.
+# of ports/arm_mps2 for the Cortex-M4F and the Cortex-M3, float and fixed-point
+# core, and prints the instructions per period of each with the breakdown
+# per module and function.
 #   cmake --build build --target nsnt-bench-insn
-# NSNT_BENCH_CORE=fixed selects the fixed-point core in the images
-# (nsnt_control_task_use_core); it needs that core in firmware/.
-set(NSNT_BENCH_CORE float CACHE STRING "Core of nsnt-bench-insn's images: float or fixed")
-set_property(CACHE NSNT_BENCH_CORE PROPERTY STRINGS float fixed)
 if(NSNT_BUILD_HOST_SIM)
   set(config_gen $<TARGET_FILE:nsnt-config-gen>)
 else()
   set(config_gen ${NSNT_CONFIG_GEN})
 endif()
-set(bench_dir ${CMAKE_BINARY_DIR}/bench-insn-${NSNT_BENCH_CORE})
+set(bench_dir ${CMAKE_BINARY_DIR}/bench-insn)
 set(bench_images)
 foreach(target cortex-m4f cortex-m3)
-  foreach(n 1 3 10 20)
-    list(APPEND bench_images ${bench_dir}/${target}/nsnt_bench_n${n}.elf)
+  foreach(core float fixed)
+    foreach(n 1 3 10 20)
+      list(APPEND bench_images ${bench_dir}/${target}/nsnt_bench_${core}_n${n}.elf)
+    endforeach()
   endforeach()
 endforeach()
 add_custom_target(nsnt-bench-insn
   COMMAND bash ${PROJECT_SOURCE_DIR}/ports/arm_mps2/build.sh ${PROJECT_SOURCE_DIR} ${bench_dir} ${config_gen}
-          cortex-m4f cortex-m3 -- -DNSNT_BENCH_CORE=${NSNT_BENCH_CORE}
+          cortex-m4f cortex-m3
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/insn_bench.py --plugin $<TARGET_FILE:nsnt_insn_count> ${bench_images}
   DEPENDS nsnt_insn_count
   USES_TERMINAL

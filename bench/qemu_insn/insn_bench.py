@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Instructions per control period of the bench images, counted under QEMU.
 
-Runs each bench image (ports/arm_mps2: nsnt_bench_n<N>.elf) on its QEMU board
+Runs each bench image (ports/arm_mps2: nsnt_bench_<core>_n<N>.elf) on its QEMU board
 with the instruction-count plugin (insn_count_plugin.c), the period bounded by
 the entry addresses of nsnt_bench_period_begin and nsnt_bench_period_end read
 from the image with nm. Prints per image the mean, max and min instructions
@@ -14,8 +14,8 @@ when the plugin counted another number of periods than the image says it ran,
 or when the markers came out of order.
 
 Examples:
-  insn_bench.py --plugin build/bench/qemu_insn/libnsnt_insn_count.so build/timing/cortex-m4f/nsnt_bench_n3.elf
-  insn_bench.py --plugin ... --max-mean 3140 --max-max 3830 build/timing/cortex-m3/nsnt_bench_n3.elf
+  insn_bench.py --plugin build/bench/qemu_insn/libnsnt_insn_count.so build/timing/cortex-m4f/nsnt_bench_float_n3.elf
+  insn_bench.py --plugin ... --max-mean 3140 --max-max 3830 build/timing/cortex-m3/nsnt_bench_fixed_n3.elf
 
 The QEMU board is read from qemu_machine.txt beside the image (written by the
 port's build) unless --machine names it.
@@ -185,6 +185,8 @@ def run_image(args, elf):
     figures["image_periods"] = int(ran.group(1))
     n = re.search(r"^n_trailers (\d+)$", console, re.M)
     figures["n_trailers"] = int(n.group(1)) if n else None
+    core = re.search(r"^core (\w+)$", console, re.M)
+    figures["core"] = core.group(1) if core else "?"
     map_path = os.path.splitext(elf)[0] + ".map"
     ranges = read_modules(map_path) if os.path.exists(map_path) else []
     modules = defaultdict(int)
@@ -208,7 +210,10 @@ def problems_of(fig):
 
 def print_figures(elf, fig, top):
     periods = max(fig["periods"], 1)
-    print(f"{os.path.basename(elf)} on {fig['machine']}: N = {fig['n_trailers']}, {fig['periods']} periods")
+    print(
+        f"{os.path.basename(elf)} on {fig['machine']}: {fig['core']} core, N = {fig['n_trailers']}, "
+        f"{fig['periods']} periods"
+    )
     print(f"  instructions per period: mean {fig['mean']:.1f}  max {fig['max']}  min {fig['min']}")
     print(f"  {'module':<24} {'insn/period':>12} {'share':>7}")
     for count, module in fig["modules"]:
@@ -231,7 +236,7 @@ def f28335_cycles(fig):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("images", nargs="+", help="bench images (nsnt_bench_n<N>.elf)")
+    parser.add_argument("images", nargs="+", help="bench images (nsnt_bench_<core>_n<N>.elf)")
     parser.add_argument("--plugin", required=True, help="the plugin, libnsnt_insn_count.so")
     parser.add_argument("--machine", help="QEMU board (default: qemu_machine.txt beside the image)")
     parser.add_argument("--qemu", default="qemu-system-arm")

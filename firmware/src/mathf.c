@@ -12,12 +12,15 @@ float nsnt_sincf(float x)
 
 float nsnt_sinc_given_sin(float x, float sin_x)
 {
-    /* Below |x| = 1e-2 the series 1 - x^2/6 + x^4/120 is exact to float
-     * precision (next term x^6/5040 < 2e-16); above it sinf(x)/x loses
+    /* Below |x| = 0.5 the series 1 - x^2/3! + x^4/5! - x^6/7! + x^8/9!
+     * (next term x^10/11! < 2.5e-11) is exact to float precision and needs
+     * no sin_x: a sine formed from a difference of angles (the outer loop's
+     * e_theta) carries an absolute error near 1e-7 that sin_x / x would
+     * turn into a relative error of 1e-7 / |x|. Above it sin_x / x loses
      * nothing. Avoids 0/0 at e_theta = 0 in Phi^S. */
     const float x2 = x * x;
-    if (x2 < 1.0e-4f) {
-        return 1.0f - x2 * (1.0f / 6.0f) + x2 * x2 * (1.0f / 120.0f);
+    if (x2 < 0.25f) {
+        return 1.0f + x2 * (-1.0f / 6.0f + x2 * (1.0f / 120.0f + x2 * (-1.0f / 5040.0f + x2 * (1.0f / 362880.0f))));
     }
     return sin_x / x;
 }

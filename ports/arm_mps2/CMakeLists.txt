@@ -11,8 +11,10 @@
 #
 # Images:
 #   nsnt_selftest.elf       the cascade identity and EA closed through the task (tests/cross)
-#   nsnt_bench_n<N>.elf     the 100 Hz task with its estimator, N = 1, 3, 10, 20 trailers,
-#                           one marker pair around each step (tests/timing, bench/qemu_insn)
+#   nsnt_bench_<core>_n<N>.elf  the 100 Hz task with its estimator on the float or the
+#                           fixed-point core (nsnt_control_task_use_core), N = 1, 3, 10, 20
+#                           trailers, one marker pair around each step (tests/timing,
+#                           bench/qemu_insn)
 #   qemu_machine.txt        the QEMU board that runs them
 cmake_minimum_required(VERSION 3.25)
 project(nsnt_arm_mps2 C)
@@ -20,11 +22,6 @@ project(nsnt_arm_mps2 C)
 if(NOT NSNT_QEMU_MACHINE OR NOT NSNT_ARM_TARGET)
   message(FATAL_ERROR "ports/arm_mps2: configure with a toolchain file of cmake/toolchains/arm-none-eabi-*.cmake "
                       "(it names the target and its QEMU board)")
-endif()
-set(NSNT_BENCH_CORE float CACHE STRING "Core the bench images select: float, or fixed (nsnt_control_task_use_core)")
-set_property(CACHE NSNT_BENCH_CORE PROPERTY STRINGS float fixed)
-if(NOT NSNT_BENCH_CORE MATCHES "^(float|fixed)$")
-  message(FATAL_ERROR "NSNT_BENCH_CORE=${NSNT_BENCH_CORE}: expected float or fixed")
 endif()
 set(NSNT_BENCH_PERIODS 3000 CACHE STRING "Control periods each bench image runs")
 set(NSNT_BENCH_SIZES 1 3 10 20) # trailers of the bench images
@@ -77,11 +74,13 @@ endfunction()
 
 nsnt_port_image(nsnt_selftest selftest_main.c)
 
-foreach(n IN LISTS NSNT_BENCH_SIZES)
-  nsnt_port_image(nsnt_bench_n${n} bench_main.c bench_markers.c)
-  target_compile_definitions(nsnt_bench_n${n}.elf PRIVATE NSNT_BENCH_N=${n} NSNT_BENCH_PERIODS=${NSNT_BENCH_PERIODS})
-  if(NSNT_BENCH_CORE STREQUAL "fixed")
-    # Needs the fixed-point core (nsnt_control_task_use_core, NSNT_CORE_FIXED).
-    target_compile_definitions(nsnt_bench_n${n}.elf PRIVATE NSNT_BENCH_CORE_FIXED=1)
-  endif()
+foreach(core float fixed)
+  foreach(n IN LISTS NSNT_BENCH_SIZES)
+    set(image nsnt_bench_${core}_n${n})
+    nsnt_port_image(${image} bench_main.c bench_markers.c)
+    target_compile_definitions(${image}.elf PRIVATE NSNT_BENCH_N=${n} NSNT_BENCH_PERIODS=${NSNT_BENCH_PERIODS})
+    if(core STREQUAL "fixed")
+      target_compile_definitions(${image}.elf PRIVATE NSNT_BENCH_CORE_FIXED=1)
+    endif()
+  endforeach()
 endforeach()

@@ -3,7 +3,7 @@
 #   build.sh SRC BUILD CONFIG_GEN TARGET... [-- CMAKE_ARGS...]
 # SRC is the repository, CONFIG_GEN the host's nsnt-config-gen, TARGET one of
 # cortex-m4f, cortex-m3 (cmake/toolchains/arm-none-eabi-<target>.cmake).
-# Arguments after -- go to each configure (e.g. -DNSNT_BENCH_CORE=fixed).
+# Arguments after -- go to each configure (e.g. -DNSNT_BENCH_PERIODS=1000).
 # Exit 77 (ctest: skipped) when the toolchain or QEMU is missing, saying which.
 set -euo pipefail
 if [ $# -lt 4 ]; then

@@ -35,32 +35,34 @@ add_test(NAME timing.build_images
 set_tests_properties(timing.build_images PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS timing
                      FIXTURES_SETUP nsnt_timing_images)
 
-# nsnt_timing_test(<target> <N> <max mean> <max max>): the budget of one image.
-function(nsnt_timing_test target n max_mean max_max)
+# nsnt_timing_test(<target> <core> <N> <max mean> <max max>): the budget of one image.
+function(nsnt_timing_test target core n max_mean max_max)
   string(REPLACE "-" "_" name ${target})
-  add_test(NAME timing.${name}_n${n}
+  add_test(NAME timing.${name}_${core}_n${n}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_timing.sh ${PROJECT_SOURCE_DIR} ${plugin}
-                   ${images}/${target}/nsnt_bench_n${n}.elf ${max_mean} ${max_max})
-  set_tests_properties(timing.${name}_n${n} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS timing
+                   ${images}/${target}/nsnt_bench_${core}_n${n}.elf ${max_mean} ${max_max})
+  set_tests_properties(timing.${name}_${core}_n${n} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS timing
                        FIXTURES_REQUIRED nsnt_timing_images)
 endfunction()
 
-# Budgets: instructions per period, mean and max over 3000 periods. Measured
-# on the float core of this tree (mean / max), budget = measured x 1.02:
-#   target      N    mean       max
-#   cortex-m4f   1    2423.1     2916
-#   cortex-m4f   3    3077.0     3758
-#   cortex-m4f  10    5943.4     6945
-#   cortex-m4f  20    8901.7    10228
-#   cortex-m3    1   25122.2    29033
-#   cortex-m3    3   34838.7    40605
-#   cortex-m3   10   70565.0    78976
-#   cortex-m3   20  110303.4   123643
-nsnt_timing_test(cortex-m4f 1 2472 2975)
-nsnt_timing_test(cortex-m4f 3 3139 3834)
-nsnt_timing_test(cortex-m4f 10 6063 7084)
-nsnt_timing_test(cortex-m4f 20 9080 10433)
-nsnt_timing_test(cortex-m3 1 25625 29614)
-nsnt_timing_test(cortex-m3 3 35536 41418)
-nsnt_timing_test(cortex-m3 10 71977 80556)
-nsnt_timing_test(cortex-m3 20 112510 126116)
+# Budgets: instructions per period, mean and max over 3000 periods, of the
+# Cortex-M4F on the float core, and of the Cortex-M3 (no FPU) on the
+# fixed-point core and on the float core in software float. Measured on this
+# tree (mean / max), budget = measured x 1.02:
+#   target      core   N    mean       max
+#   cortex-m4f  float  1    1418.5     2553
+#   cortex-m4f  float  3    1699.7     2791
+#   cortex-m4f  float 10    2686.6     3626
+#   cortex-m4f  float 20    4090.9     4816
+#   cortex-m3   float  1   15239.7    17472
+#   cortex-m3   float  3   19222.1    21630
+#   cortex-m3   float 10   33338.0    35907
+#   cortex-m3   float 20   51932.8    55230
+nsnt_timing_test(cortex-m4f float 1 1447 2605)
+nsnt_timing_test(cortex-m4f float 3 1734 2847)
+nsnt_timing_test(cortex-m4f float 10 2741 3699)
+nsnt_timing_test(cortex-m4f float 20 4173 4913)
+nsnt_timing_test(cortex-m3 float 1 15545 17822)
+nsnt_timing_test(cortex-m3 float 3 19607 22063)
+nsnt_timing_test(cortex-m3 float 10 34005 36626)
+nsnt_timing_test(cortex-m3 float 20 52972 56335)

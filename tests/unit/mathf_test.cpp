@@ -45,9 +45,19 @@ TEST(Floor, MatchesFloorForFractionsWholeNumbersAndLargeValues)
 TEST(Sinc, GivenTheSineMatchesSinOverXOnBothSidesOfTheSeries)
 {
     EXPECT_FLOAT_EQ(nsnt_sinc_given_sin(0.0f, 0.0f), 1.0f) << "no 0/0";
-    for (float x : {1e-6f, -0.005f, 0.0099f, 0.0101f, -0.3f, 2.0f}) {
+    for (float x : {1e-6f, -0.005f, 0.0101f, -0.3f, 0.4999f, -0.5001f, 2.0f}) {
         const double want = std::sin(static_cast<double>(x)) / x;
         EXPECT_NEAR(nsnt_sinc_given_sin(x, std::sin(x)), want, 2e-7) << x;
+    }
+}
+
+TEST(Sinc, ASineWithAnAbsoluteErrorIsNotDividedBySmallAngles)
+{
+    // The outer loop's sin(e_theta) comes from the difference formula, off
+    // by about 1e-7 absolute: at e_theta = 0.01 a quotient would be 1e-5 off.
+    for (float x : {0.01f, -0.02f, 0.2f, -0.45f}) {
+        const double want = std::sin(static_cast<double>(x)) / x;
+        EXPECT_NEAR(nsnt_sinc_given_sin(x, std::sin(x) + 1.5e-7f), want, 2e-7) << x;
     }
 }
 

@@ -32,7 +32,9 @@ extern "C" {
  * precision there and never divides by zero. */
 float nsnt_sincf(float x);
 
-/* Returns sin(x)/x given sin_x = sin(x): the same series near 0, else the quotient. */
+/* Returns sin(x)/x given sin_x = sin(x): a series for |x| < 0.5, which does
+ * not read sin_x (so an absolute error in it is not divided by a small x),
+ * else the quotient. */
 float nsnt_sinc_given_sin(float x, float sin_x);
 
 /* Returns the largest whole number <= x. */
