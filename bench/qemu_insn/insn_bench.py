@@ -114,6 +114,9 @@ def read_modules(map_path):
     """Returns [(start, end, module)] of the code input sections of a GNU ld map."""
     with open(map_path, encoding="utf-8", errors="replace") as f:
         text = f.read()
+    # The sections the link dropped are listed first, at addresses of their
+    # objects; only the memory map's addresses are the image's.
+    text = text[text.find("Linker script and memory map") :]
     ranges = []
     for pattern in (SECTION, SECTION_WRAPPED):
         for m in pattern.finditer(text):
