@@ -1,28 +1,13 @@
 /* cascade_q.c - the inner loop (eq. 20, 29) in fixed point. */
 #include "nsnt/fixed/cascade_q.h"
 
-/* The bound of a Q32.32 velocity: 2^47 LSB = 32768 [rad/s, m/s]. */
-#define CASCADE_Q32_MAX ((int64_t)0x7FFFFFFFFFFFLL)
-
-typedef struct {
-    int64_t omega_radps; /* Q32.32 */
-    int64_t v_mps;       /* Q32.32 */
-} twist_q32_t;
-
-static int64_t sat_q32(int64_t v)
-{
-    if (v > CASCADE_Q32_MAX) {
-        return CASCADE_Q32_MAX;
-    }
-    if (v < -CASCADE_Q32_MAX) {
-        return -CASCADE_Q32_MAX;
-    }
-    return v;
-}
+/* A Q32.32 velocity is kept below 2^46 LSB (16384 rad/s or m/s) before a
+ * stage: beyond it the pair is halved and its exponent raised. */
+#define CASCADE_Q32_LIMIT ((int64_t)1 << 46)
 
 /* Returns a u 2^-frac_bits for a matrix entry a (Q frac_bits, 16 or 24) and
- * |u| <= 2^47 in Q32.32, without a 128-bit product: u = hi 2^32 + lo with
- * |hi| <= 2^15 and 0 <= lo < 2^32, so a hi 2^(32 - frac) < 2^62 and a lo
+ * |u| < 2^46 in Q32.32, without a 128-bit product: u = hi 2^32 + lo with
+ * |hi| <= 2^14 and 0 <= lo < 2^32, so a hi 2^(32 - frac) < 2^61 and a lo
  * < 2^63. The low part is truncated (an error below 2^-32). */
 static int64_t mul_entry(int32_t a, int64_t u, uint16_t frac_bits)
 {
@@ -33,43 +18,43 @@ static int64_t mul_entry(int32_t a, int64_t u, uint16_t frac_bits)
     return high_part + low_part;
 }
 
-static twist_q32_t apply_q32(nsnt_mat2_q_t m, twist_q32_t u, int16_t *saturated)
+static int64_t abs64(int64_t v)
 {
-    twist_q32_t r;
-    /* Each sum of two products below 2^63: |a u| 2^-frac <= 2^31 2^47 2^-16. */
-    r.omega_radps = sat_q32(mul_entry(m.a11, u.omega_radps, 16u) + mul_entry(m.a12, u.v_mps, 16u));
-    r.v_mps = sat_q32(mul_entry(m.a21, u.omega_radps, 24u) + mul_entry(m.a22, u.v_mps, 24u));
-    if (r.omega_radps >= CASCADE_Q32_MAX || r.omega_radps <= -CASCADE_Q32_MAX || r.v_mps >= CASCADE_Q32_MAX ||
-        r.v_mps <= -CASCADE_Q32_MAX) {
-        *saturated = 1;
-    }
-    return r;
+    return (v < 0) ? -v : v;
 }
 
-static nsnt_twist_q_t to_q16(twist_q32_t u)
+/* m u: each sum of two products below 2^62 (|a u| 2^-frac < 2^31 2^46
+ * 2^-16), then halved, with the exponent raised, until both are below
+ * the limit again. */
+static void apply_wide(nsnt_mat2_q_t m, nsnt_twist_wide_q_t *u)
 {
-    nsnt_twist_q_t r;
-    r.omega_radps = nsnt_q_round_shift(u.omega_radps, 16u);
-    r.v_mps = nsnt_q_round_shift(u.v_mps, 16u);
-    return r;
+    int64_t omega = mul_entry(m.a11, u->omega_radps, 16u) + mul_entry(m.a12, u->v_mps, 16u);
+    int64_t v = mul_entry(m.a21, u->omega_radps, 24u) + mul_entry(m.a22, u->v_mps, 24u);
+    while (abs64(omega) >= CASCADE_Q32_LIMIT || abs64(v) >= CASCADE_Q32_LIMIT) {
+        omega /= 2;
+        v /= 2;
+        ++u->exp2;
+    }
+    u->omega_radps = omega;
+    u->v_mps = v;
 }
 
 int16_t nsnt_cascade_chain_q(const nsnt_chain_q_t *model, const nsnt_q24_t *beta_rad, nsnt_twist_q24_t phi,
-                             nsnt_twist_q_t *u_out)
+                             nsnt_twist_q_t *u_out, nsnt_twist_wide_q_t *u0_wide)
 {
-    /* Right to left, one 2x2 mat-vec per trailer, as the float twin. A
-     * saturated stage is carried on and reported: the caller must not
-     * command it. */
+    /* Right to left, one 2x2 mat-vec per trailer, as the float twin. No
+     * stage saturates: the pair shares an exponent that grows with it. */
     uint16_t i = model->n_trailers;
-    int16_t saturated = (int16_t)(nsnt_q_saturated(phi.omega_radps) || nsnt_q_saturated(phi.v_mps));
-    twist_q32_t u;
+    nsnt_twist_wide_q_t u;
     u.omega_radps = (int64_t)phi.omega_radps * 256;
     u.v_mps = (int64_t)phi.v_mps * 256;
-    u_out[i] = to_q16(u);
+    u.exp2 = 0u;
+    u_out[i] = nsnt_twist_narrow_q(&u);
     while (i > 0u) {
-        u = apply_q32(nsnt_hitch_matrix_q(&model->inv[i - 1u], beta_rad[i - 1u]), u, &saturated);
-        u_out[i - 1u] = to_q16(u);
+        apply_wide(nsnt_hitch_matrix_q(&model->inv[i - 1u], beta_rad[i - 1u]), &u);
+        u_out[i - 1u] = nsnt_twist_narrow_q(&u);
         --i;
     }
-    return saturated;
+    *u0_wide = u;
+    return (int16_t)(nsnt_q_saturated(phi.omega_radps) || nsnt_q_saturated(phi.v_mps));
 }

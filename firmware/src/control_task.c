@@ -45,9 +45,9 @@ static nsnt_status_t kernel_predict(nsnt_control_task_t *task, uint32_t now_us, 
         nsnt_q24_t beta_q[NSNT_MAX_TRAILERS];
         nsnt_wheel_speeds_q_t w;
         uint16_t i;
-        int16_t finite = (int16_t)(nsnt_isfinite(wheels.right_radps) && nsnt_isfinite(wheels.left_radps));
+        int16_t finite = (int16_t)(nsnt_q_float_finite(wheels.right_radps) && nsnt_q_float_finite(wheels.left_radps));
         for (i = 0u; i < n; ++i) {
-            finite = (int16_t)(finite && nsnt_isfinite(beta_rad[i]));
+            finite = (int16_t)(finite && nsnt_q_float_finite(beta_rad[i]));
             beta_q[i] = nsnt_q24_from_float(beta_rad[i]);
         }
         w.right_radps = nsnt_q16_from_float(wheels.right_radps);
@@ -63,7 +63,7 @@ static nsnt_fuse_result_t kernel_fuse(nsnt_control_task_t *task, const nsnt_pose
 #if NSNT_WITH_FIXED_CORE
     if (fixed_core(task)) {
         const nsnt_pose_q_t zq = nsnt_pose_to_q(z);
-        const int16_t finite = (int16_t)(nsnt_isfinite(z->theta_rad) && nsnt_isfinite(z->x_m) && nsnt_isfinite(z->y_m));
+        const int16_t finite = (int16_t)(nsnt_q_float_finite(z->theta_rad) && nsnt_q_float_finite(z->x_m) && nsnt_q_float_finite(z->y_m));
         return nsnt_estimator_fuse_q(&task->estimator_q, &zq, capture_us, finite);
     }
 #endif

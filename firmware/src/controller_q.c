@@ -4,7 +4,6 @@
 #include <stddef.h>
 
 #include "nsnt/fixed/cascade_q.h"
-#include "nsnt/mathf.h"
 
 nsnt_check_t nsnt_controller_cfg_to_q(const nsnt_controller_cfg_t *cfg, nsnt_controller_cfg_q_t *out)
 {
@@ -52,7 +51,7 @@ void nsnt_controller_input_to_q(uint16_t n_trailers, const float *beta_rad, cons
     /* A pose beyond the formats (+-128 m, +-128 rad) is no reading either. */
     int16_t finite = (int16_t)(nsnt_q24_holds(q_N->theta_rad) && nsnt_q24_holds(q_N->x_m) && nsnt_q24_holds(q_N->y_m));
     for (i = 0u; i < n_trailers; ++i) {
-        finite = (int16_t)(finite && nsnt_isfinite(beta_rad[i]));
+        finite = (int16_t)(finite && nsnt_q_float_finite(beta_rad[i]));
         out->beta_rad[i] = nsnt_q24_from_float(beta_rad[i]);
     }
     out->q_N = nsnt_pose_to_q(q_N);
@@ -88,6 +87,7 @@ nsnt_status_t nsnt_controller_compute_step_q(const nsnt_controller_cfg_q_t *cfg,
     static const nsnt_controller_out_q_t zero_out; /* no reference, no error, zero command */
     const uint16_t n = cfg->model.n_trailers;
     nsnt_twist_q_t u_chain[NSNT_MAX_TRAILERS + 1];
+    nsnt_twist_wide_q_t u0_wide;
     nsnt_scaled_command_q_t scaled;
     int16_t saturated;
 
@@ -109,9 +109,9 @@ nsnt_status_t nsnt_controller_compute_step_q(const nsnt_controller_cfg_q_t *cfg,
     }
 
     out->phi = nsnt_outer_loop_q(&cfg->outer, &out->ref, &in->q_N);                 /* outer loop */
-    saturated = nsnt_cascade_chain_q(&cfg->model, in->beta_rad, out->phi, u_chain); /* eq. (20)/(29) */
-    out->u0_raw = u_chain[0];
-    scaled = nsnt_velocity_scale_q(&cfg->tractor, out->u0_raw); /* wheel limits */
+    saturated = nsnt_cascade_chain_q(&cfg->model, in->beta_rad, out->phi, u_chain, &u0_wide); /* eq. (20)/(29) */
+    out->u0_raw = u_chain[0];                                        /* saturated beyond Q16.16 */
+    scaled = nsnt_velocity_scale_wide_q(&cfg->tractor, &u0_wide); /* wheel limits, before narrowing */
     if (saturated || scaled.saturated) {
         /* Past the formats' range (a tiny model offset, a huge error): the
          * saturated numbers are no command. Zero, and the fault that stops. */

@@ -79,6 +79,28 @@ int16_t nsnt_chain_propagate_q(const nsnt_chain_q_t *chain, const nsnt_q24_t *be
     return saturated;
 }
 
+/* Returns x 2^exp2 (Q32.32) in Q16.16, rounded, saturated. */
+static nsnt_q16_t narrow(int64_t x, uint16_t exp2)
+{
+    uint16_t up;
+    if (exp2 < 16u) {
+        return nsnt_q_round_shift(x, (uint16_t)(16u - exp2));
+    }
+    up = (uint16_t)(exp2 - 16u); /* x 2^up in Q16.16 */
+    if (up >= 31u || ((x < 0) ? -x : x) > ((int64_t)NSNT_Q_MAX >> up)) {
+        return (x < 0) ? -(int32_t)NSNT_Q_MAX : ((x > 0) ? (int32_t)NSNT_Q_MAX : 0);
+    }
+    return (nsnt_q16_t)(x * ((int64_t)1 << up));
+}
+
+nsnt_twist_q_t nsnt_twist_narrow_q(const nsnt_twist_wide_q_t *u)
+{
+    nsnt_twist_q_t r;
+    r.omega_radps = narrow(u->omega_radps, u->exp2);
+    r.v_mps = narrow(u->v_mps, u->exp2);
+    return r;
+}
+
 uint16_t nsnt_jackknife_count_q(uint16_t n_trailers, const nsnt_twist_q_t *u)
 {
     uint16_t i;

@@ -86,8 +86,17 @@ static nsnt_twist_q24_t phi_samson(const nsnt_outer_loop_q_t *g, const nsnt_ref_
         const nsnt_q24_t coupling = nsnt_q_mul(k0_v_across, nsnt_q_sinc(e.theta_rad), 24u);
         const nsnt_q24_t heading = nsnt_q_mul(k_ps, e.theta_rad, 24u);
         phi.omega_radps = nsnt_q_add(nsnt_q_add(w_r, coupling), heading);
+        if (nsnt_q_saturated(k0_v_across) || nsnt_q_saturated(coupling) || nsnt_q_saturated(heading)) {
+            phi.omega_radps = (int32_t)NSNT_Q_MAX; /* a term beyond Q8.24: reported, never summed */
+        }
     }
-    phi.v_mps = nsnt_q_add(nsnt_q_mul(v_r, c_th, 24u), nsnt_q_mul(k_ps, e.along_m, 24u));
+    {
+        const nsnt_q24_t along = nsnt_q_mul(k_ps, e.along_m, 24u);
+        phi.v_mps = nsnt_q_add(nsnt_q_mul(v_r, c_th, 24u), along);
+        if (nsnt_q_saturated(along)) {
+            phi.v_mps = (int32_t)NSNT_Q_MAX;
+        }
+    }
     return phi;
 }
 

@@ -6,7 +6,6 @@
 
 #include "nsnt/mathf.h"
 
-#define US_PER_S 1000000LL
 
 nsnt_check_t nsnt_estimator_cfg_to_q(const nsnt_estimator_cfg_t *cfg, nsnt_estimator_cfg_q_t *out)
 {
@@ -77,13 +76,21 @@ static uint32_t add_saturated(uint32_t a, uint32_t b)
     return (a > 0xFFFFFFFFuL - b) ? 0xFFFFFFFFuL : a + b;
 }
 
-/* Returns x dt (x in Q16.16 per second, dt in us) in Q8.24, saturated:
- * x 2^8 dt / 10^6, in 64 bits for dt up to NSNT_EST_Q_MAX_STEP_US. */
-static int32_t times_dt_q24(int32_t x, int32_t dt_us)
+/* 2^60 / 10^6: microseconds to seconds in Q4.28, with 32 more bits. */
+#define US_TO_S_Q60 1152921504606LL
+
+/* Returns dt [s] in Q4.28 of dt_us in 0..NSNT_EST_Q_MAX_STEP_US (< 2^22,
+ * so dt_us 2^60 / 10^6 < 2^63), rounded: an error below 2^-29 s, with a
+ * multiplication instead of a division by 10^6. */
+static int32_t dt_s_q28(int32_t dt_us)
 {
-    const int64_t p = (int64_t)x * dt_us * 256;
-    const int64_t half = (p < 0) ? -(US_PER_S / 2) : (US_PER_S / 2);
-    return nsnt_q_sat((p + half) / US_PER_S);
+    return (int32_t)(((uint64_t)dt_us * (uint64_t)US_TO_S_Q60 + 0x80000000uLL) >> 32u);
+}
+
+/* Returns x dt (x in Q16.16 per second, dt in Q4.28 s < 2^31) in Q8.24, saturated. */
+static int32_t times_dt_q24(int32_t x, int32_t dt_q28)
+{
+    return nsnt_q_round_shift((int64_t)x * dt_q28, 20u);
 }
 
 static int16_t pose_saturated(const nsnt_pose_q_t *p)
@@ -107,12 +114,13 @@ nsnt_status_t nsnt_estimator_predict_q(nsnt_estimator_q_t *est, uint32_t t_us, n
     }
     if (est->has_fix) {
         const int32_t step_us = (dt_us > NSNT_EST_Q_MAX_STEP_US) ? (int32_t)NSNT_EST_Q_MAX_STEP_US : dt_us;
+        const int32_t step_q28 = dt_s_q28(step_us);
         int16_t saturated =
             nsnt_chain_propagate_q(&est->cfg.chain, beta_rad, nsnt_twist_from_wheels_q(&est->cfg.tractor, wheels), u);
         {
             const nsnt_twist_q_t uN = u[est->cfg.chain.n_trailers];
-            const nsnt_q24_t d_theta = times_dt_q24(uN.omega_radps, step_us);
-            const nsnt_q24_t dist_m = times_dt_q24(uN.v_mps, step_us); /* Q8.24 */
+            const nsnt_q24_t d_theta = times_dt_q24(uN.omega_radps, step_q28);
+            const nsnt_q24_t dist_m = times_dt_q24(uN.v_mps, step_q28); /* Q8.24 */
             /* Midpoint heading, as the float twin. */
             const nsnt_q24_t theta_mid = nsnt_q_add(next.theta_rad, d_theta / 2);
             nsnt_q24_t s;

@@ -4,61 +4,6 @@
 
 #include <stddef.h>
 
-#include "nsnt/mathf.h"
-
-int32_t nsnt_q_sat(int64_t v)
-{
-    if (v > (int64_t)NSNT_Q_MAX) {
-        return (int32_t)NSNT_Q_MAX;
-    }
-    if (v < -(int64_t)NSNT_Q_MAX) {
-        return -(int32_t)NSNT_Q_MAX;
-    }
-    return (int32_t)v;
-}
-
-int16_t nsnt_q_saturated(int32_t x)
-{
-    return (int16_t)(x >= (int32_t)NSNT_Q_MAX || x <= -(int32_t)NSNT_Q_MAX);
-}
-
-int32_t nsnt_q_add(int32_t a, int32_t b)
-{
-    return nsnt_q_sat((int64_t)a + (int64_t)b);
-}
-
-int32_t nsnt_q_sub(int32_t a, int32_t b)
-{
-    return nsnt_q_sat((int64_t)a - (int64_t)b);
-}
-
-int32_t nsnt_q_abs(int32_t a)
-{
-    return nsnt_q_sat((a < 0) ? -(int64_t)a : (int64_t)a);
-}
-
-/* Returns v 2^-shift rounded to nearest, ties away from zero, in 64 bits.
- * The magnitude is shifted, so the rounding is symmetric and no negative
- * value is shifted. */
-static int64_t round_shift64(int64_t v, uint16_t shift)
-{
-    const uint64_t half = (uint64_t)1u << (shift - 1u);
-    if (v < 0) {
-        return -(int64_t)(((uint64_t)(-v) + half) >> shift);
-    }
-    return (int64_t)(((uint64_t)v + half) >> shift);
-}
-
-int32_t nsnt_q_round_shift(int64_t v, uint16_t shift)
-{
-    return nsnt_q_sat(round_shift64(v, shift));
-}
-
-int32_t nsnt_q_mul(int32_t a, int32_t b, uint16_t shift)
-{
-    return nsnt_q_sat(round_shift64((int64_t)a * (int64_t)b, shift));
-}
-
 int32_t nsnt_q_div64(int64_t num, int64_t den, uint16_t shift)
 {
     /* Long division in two parts, so that num 2^shift never overflows:
@@ -87,6 +32,14 @@ int32_t nsnt_q_div64(int64_t num, int64_t den, uint16_t shift)
 
 int32_t nsnt_q_div(int32_t num, int32_t den, uint16_t shift)
 {
+    const uint32_t n = (num < 0) ? 0u - (uint32_t)num : (uint32_t)num;
+    const uint32_t d = (den < 0) ? 0u - (uint32_t)den : (uint32_t)den;
+    if (d != 0u && n < ((uint32_t)1u << (31u - shift))) {
+        /* num 2^shift < 2^31 and d / 2 < 2^31: the division in 32 bits,
+         * the same rounding as the long division below. */
+        const uint32_t q = ((n << shift) + (d >> 1u)) / d;
+        return ((num < 0) != (den < 0)) ? -(int32_t)q : (int32_t)q;
+    }
     return nsnt_q_div64((int64_t)num, (int64_t)den, shift);
 }
 
@@ -135,67 +88,75 @@ nsnt_turn_t nsnt_q24_to_turns(nsnt_q24_t angle_rad)
     /* |angle| < 2^31 and the factor < 2^32: the product fits 63 bits. The
      * conversion to 32 unsigned bits keeps the fraction of a turn (modulo
      * 2^32 by the C rules). */
-    return (nsnt_turn_t)(uint64_t)round_shift64((int64_t)angle_rad * Q24_RAD_TO_TURNS_Q26, 26u);
+    return (nsnt_turn_t)(uint64_t)nsnt_q_round_shift64((int64_t)angle_rad * Q24_RAD_TO_TURNS_Q26, 26u);
 }
 
-/* pi in Q2.30, as a 64-bit constant (it exceeds 2^31). */
-#define PI_Q30     3373259426LL
-#define TWO_PI_Q30 6746518852LL
+/* pi in Q2.30, as a 64-bit constant (it exceeds 2^31), and pi / 2. */
+#define PI_Q30      3373259426LL
+#define HALF_PI_Q30 1686629713LL
+/* pi in Q3.29: a fraction of a quarter turn (2^30) to radians in Q0.31. */
+#define PI_Q29 1686629713LL
 
-/* Taylor coefficients in Q2.30 (1/k! with its sign). */
-#define S3      (-178956971LL)
-#define S5      8947849LL
-#define S7      (-213044LL)
-#define S9      2959LL
-#define C2      (-536870912LL)
-#define C4      44739243LL
-#define C6      (-1491308LL)
-#define C8      26631LL
-#define C10     (-296LL)
-#define ONE_Q30 1073741824LL
-
-/* Returns a b 2^-30 of two Q2.30 values, rounded. */
-static int64_t mul_q30(int64_t a, int64_t b)
+/* Returns a b 2^-31 of two Q0.31 values (or a b 2^-30 of Q2.30 ones with
+ * shift 30), rounded to nearest (ties up): one 32 x 32 -> 64-bit product.
+ * |a b| < 2^62, so the product plus 2^62 is not negative and is shifted
+ * unsigned (no shift of a negative value), the offset taken off after. */
+static int32_t mul_q(int32_t a, int32_t b, uint16_t shift)
 {
-    return round_shift64(a * b, 30u);
+    const uint64_t biased = (uint64_t)((int64_t)a * (int64_t)b) + ((uint64_t)1u << 62u) +
+                            ((uint64_t)1u << (shift - 1u));
+    return (int32_t)((int64_t)(biased >> shift) - ((int64_t)1 << (62u - shift)));
 }
+
+/* sin x = x + x^3 (S3 + S5 x^2 + S7 x^4) and cos x - 1 = x^2 (C2 + C4 x^2 +
+ * C6 x^4 + C8 x^6) on x in [-pi/4, pi/4]: polynomials in x^2
+ * interpolated at the Chebyshev nodes (near the Taylor coefficients -1/6,
+ * 1/120, ...), within 1e-8 of sin and cos with the rounding, Q0.31. */
+#define S3 ((int32_t)-357913898)
+#define S5 ((int32_t)17894441)
+#define S7 ((int32_t)-420647)
+#define C2 ((int32_t)-1073741823)
+#define C4 ((int32_t)89478451)
+#define C6 ((int32_t)-2982337)
+#define C8 ((int32_t)52536)
+/* The Taylor coefficients of sinc for |x| < 0.5 (-1/3!, 1/5!, -1/7!), Q0.31. */
+#define SINC3 ((int32_t)-357913941)
+#define SINC5 ((int32_t)17895697)
+#define SINC7 ((int32_t)-426088)
 
 void nsnt_q_sincos_turns(nsnt_turn_t turns, nsnt_q24_t *sin_out, nsnt_q24_t *cos_out)
 {
     /* Octant reduction: shifted by 1/8 turn, the top two bits are the
      * quadrant k and the rest, less 1/8 turn, the offset x in [-pi/4, pi/4)
-     * from k quarter turns. There the Taylor series to x^9 (sin) and x^10
-     * (cos) is exact to 2e-9, below the Q8.24 rounding. */
+     * from k quarter turns. There the polynomials above, in Q0.31 with
+     * 32-bit operands. */
     const uint32_t shifted = turns + 0x20000000u;
     const uint32_t quadrant = shifted >> 30u;
-    const int64_t r = (int64_t)(shifted & 0x3FFFFFFFu) - 0x20000000LL;
-    const int64_t x = round_shift64(r * PI_Q30, 31u); /* r pi / 2^31 rad in Q2.30 */
-    const int64_t x2 = mul_q30(x, x);
-    const int64_t s = x + mul_q30(mul_q30(x, x2), S3 + mul_q30(x2, S5 + mul_q30(x2, S7 + mul_q30(x2, S9))));
-    const int64_t c =
-        ONE_Q30 + mul_q30(x2, C2 + mul_q30(x2, C4 + mul_q30(x2, C6 + mul_q30(x2, C8 + mul_q30(x2, C10)))));
-    int64_t sn;
-    int64_t cs;
+    const int32_t r = (int32_t)(shifted & 0x3FFFFFFFu) - (int32_t)0x20000000; /* |r| <= 2^29 */
+    const int32_t x = (int32_t)(((int64_t)r * PI_Q29) / ((int64_t)1 << 29)); /* r pi / 2^31 rad, Q0.31 */
+    const int32_t x2 = mul_q(x, x, 31u);
+    const int32_t s = x + mul_q(mul_q(x, x2, 31u), S3 + mul_q(x2, S5 + mul_q(x2, S7, 31u), 31u), 31u);
+    const int32_t c_less_1 = mul_q(x2, C2 + mul_q(x2, C4 + mul_q(x2, C6 + mul_q(x2, C8, 31u), 31u), 31u), 31u);
+    const nsnt_q24_t s24 = (nsnt_q24_t)nsnt_q_round_shift64(s, 7u);
+    const nsnt_q24_t c24 = (nsnt_q24_t)NSNT_Q24_ONE + (nsnt_q24_t)nsnt_q_round_shift64(c_less_1, 7u);
     switch (quadrant) {
     case 0u:
-        sn = s;
-        cs = c;
+        *sin_out = s24;
+        *cos_out = c24;
         break;
     case 1u:
-        sn = c;
-        cs = -s;
+        *sin_out = c24;
+        *cos_out = -s24;
         break;
     case 2u:
-        sn = -s;
-        cs = -c;
+        *sin_out = -s24;
+        *cos_out = -c24;
         break;
     default:
-        sn = -c;
-        cs = s;
+        *sin_out = -c24;
+        *cos_out = s24;
         break;
     }
-    *sin_out = nsnt_q_round_shift(sn, 6u);
-    *cos_out = nsnt_q_round_shift(cs, 6u);
 }
 
 void nsnt_q_sincos(nsnt_q24_t angle_rad, nsnt_q24_t *sin_out, nsnt_q24_t *cos_out)
@@ -206,10 +167,12 @@ void nsnt_q_sincos(nsnt_q24_t angle_rad, nsnt_q24_t *sin_out, nsnt_q24_t *cos_ou
 nsnt_q24_t nsnt_q_sinc(nsnt_q24_t x_rad)
 {
     if (x_rad < (NSNT_Q24_ONE / 2) && x_rad > -(NSNT_Q24_ONE / 2)) {
-        /* |x| < 0.5: 1 - x^2/6 + x^4/120 - x^6/5040 (next term < 1.1e-8), in Q2.30. */
-        const int64_t x = (int64_t)x_rad * 64;
-        const int64_t x2 = mul_q30(x, x);
-        return nsnt_q_round_shift(ONE_Q30 + mul_q30(x2, S3 + mul_q30(x2, S5 + mul_q30(x2, S7))), 6u);
+        /* |x| < 0.5: 1 - x^2/6 + x^4/120 - x^6/5040 (next term < 1.1e-8),
+         * x in Q0.31, the sum less its 1. */
+        const int32_t x = x_rad * 128;
+        const int32_t x2 = mul_q(x, x, 31u);
+        const int32_t less_1 = mul_q(x2, SINC3 + mul_q(x2, SINC5 + mul_q(x2, SINC7, 31u), 31u), 31u);
+        return (nsnt_q24_t)NSNT_Q24_ONE + (nsnt_q24_t)nsnt_q_round_shift64(less_1, 7u);
     }
     {
         nsnt_q24_t s;
@@ -219,70 +182,63 @@ nsnt_q24_t nsnt_q_sinc(nsnt_q24_t x_rad)
     }
 }
 
-/* atan(2^-i) in Q2.30, i = 0..30. */
-static const int32_t cordic_atan_q30[31] = {
-    843314857, 497837829, 263043837, 133525159, 67021687, 33543516, 16775851, 8388437, 4194283, 2097149, 1048576,
-    524288,    262144,    131072,    65536,     32768,    16384,    8192,     4096,    2048,    1024,    512,
-    256,       128,       64,        32,        16,       8,        4,        2,       1};
+/* atan(t) = t P(t^2) on t in [0, 1]: P of degree 9, interpolated at the
+ * Chebyshev nodes (within 4e-9 of atan, rounding included), Q2.30. */
+static const int32_t atan_p_q30[10] = {1073741821L, -357913329L, 214727698L, -153115757L, 117385123L,
+                                       -89654489L,  61299444L,   -32590067L, 11261028L,   -1826617L};
 
-/* 1 / prod sqrt(1 + 2^-2i), i = 0..30: the CORDIC gain's inverse, Q2.30. */
-#define CORDIC_INV_GAIN_Q30 652032874LL
+/* sqrt(1 + s) on s in [0, 1]: degree 8, the same way (relative error
+ * below 6e-9), Q2.30. */
+static const int32_t hypot_p_q30[9] = {1073741829L, 536870126L, -134196226L, 66877229L, -40653483L,
+                                       25129501L,   -13170364L, 4709207L,    -807571L};
 
-/* Inputs are scaled up to at least 2^40 before the iterations: the angle's
- * resolution is that of y over x, and 2^40 keeps it far below 2^-30. */
-#define CORDIC_NORM_LOG2 40u
+/* Returns p(s) by Horner's rule, s and the coefficients in Q2.30. */
+static int32_t horner_q30(const int32_t *p, uint16_t degree, int32_t s)
+{
+    int32_t acc = p[degree];
+    uint16_t k = degree;
+    while (k > 0u) {
+        --k;
+        acc = p[k] + mul_q(s, acc, 30u);
+    }
+    return acc;
+}
 
 void nsnt_q_polar(int32_t y, int32_t x, nsnt_q24_t *angle_rad, int32_t *magnitude)
 {
-    int64_t X = (int64_t)x;
-    int64_t Y = (int64_t)y;
-    int64_t z = 0;
-    uint16_t norm = 0u;
-    uint16_t i;
-    if (x == 0 && y == 0) {
+    /* Reduced to the first octant: t = min / max of |x|, |y| in [0, 1],
+     * one division, then the polynomials; the octant restores the angle. */
+    const uint32_t ax = (x < 0) ? 0u - (uint32_t)x : (uint32_t)x;
+    const uint32_t ay = (y < 0) ? 0u - (uint32_t)y : (uint32_t)y;
+    const uint32_t hi = (ay > ax) ? ay : ax;
+    const uint32_t lo = (ay > ax) ? ax : ay;
+    int32_t t;
+    int32_t s;
+    int64_t a;
+    if (hi == 0u) {
         *angle_rad = 0;
         if (magnitude != NULL) {
             *magnitude = 0;
         }
         return;
     }
-    if (X < 0) {
-        /* Rotate by pi into the right half-plane, where CORDIC converges. */
-        X = -X;
-        Y = -Y;
-        z = (y >= 0) ? PI_Q30 : -PI_Q30;
+    t = (int32_t)((((uint64_t)lo << 30u) + (hi >> 1u)) / hi); /* Q2.30, <= 2^30 */
+    s = mul_q(t, t, 30u);
+    a = nsnt_q_round_shift64((int64_t)t * horner_q30(atan_p_q30, 9u, s), 30u); /* [0, pi/4] */
+    if (ay > ax) {
+        a = HALF_PI_Q30 - a;
     }
-    while (((X < 0) ? -X : X) < ((int64_t)1 << CORDIC_NORM_LOG2) &&
-           ((Y < 0) ? -Y : Y) < ((int64_t)1 << CORDIC_NORM_LOG2)) {
-        X *= 2;
-        Y *= 2;
-        ++norm;
+    if (x < 0) {
+        a = PI_Q30 - a;
     }
-    /* Vectoring: rotate (X, Y) onto the positive x axis by +-atan(2^-i),
-     * summing the rotations. |X|, |Y| < 2^42 throughout (gain 1.65). */
-    for (i = 0u; i < 31u; ++i) {
-        const int64_t dx = Y / ((int64_t)1 << i);
-        const int64_t dy = X / ((int64_t)1 << i);
-        if (Y > 0) {
-            X += dx;
-            Y -= dy;
-            z += cordic_atan_q30[i];
-        } else {
-            X -= dx;
-            Y += dy;
-            z -= cordic_atan_q30[i];
-        }
+    if (y < 0) {
+        a = -a;
     }
-    if (z > PI_Q30) {
-        z -= TWO_PI_Q30;
-    } else if (z <= -PI_Q30) {
-        z += TWO_PI_Q30;
-    }
-    *angle_rad = nsnt_q_round_shift(z, 6u);
+    *angle_rad = nsnt_q_round_shift(a, 6u);
     if (magnitude != NULL) {
-        /* X now holds the magnitude times the gain, times 2^norm. */
-        const int64_t m = round_shift64(X, 12u) * CORDIC_INV_GAIN_Q30; /* X < 2^43: 2^31 x 2^30 */
-        *magnitude = nsnt_q_round_shift(m, (uint16_t)(18u + norm));
+        /* max sqrt(1 + t^2): hi < 2^32 times a factor < 2^31. */
+        *magnitude = nsnt_q_sat((int64_t)nsnt_q_round_shift64(
+            (int64_t)((uint64_t)hi * (uint64_t)(uint32_t)horner_q30(hypot_p_q30, 8u, s)), 30u));
     }
 }
 
@@ -290,60 +246,167 @@ nsnt_q24_t nsnt_q24_unwrap_near(nsnt_q24_t angle_rad, nsnt_q24_t near_rad)
 {
     /* turns = floor((near - angle + pi) / 2 pi), a floor division. */
     const int64_t d = (int64_t)near_rad - (int64_t)angle_rad + NSNT_Q24_PI;
-    int64_t turns = d / NSNT_Q24_TWO_PI;
+    int64_t turns;
+    if (d >= 0 && d < NSNT_Q24_TWO_PI) {
+        return angle_rad; /* already within pi of near: no division */
+    }
+    turns = d / NSNT_Q24_TWO_PI;
     if (d < 0 && turns * NSNT_Q24_TWO_PI != d) {
         --turns;
     }
     return nsnt_q_sat((int64_t)angle_rad + turns * NSNT_Q24_TWO_PI);
 }
 
-/* The boundary: float in and out, at init and at a period's entry and exit. */
+/* The boundary: float in and out, at init and at a period's entry and
+ * exit. The conversions work on the IEEE-754 single bit pattern (sign, 8
+ * exponent bits biased by 127, 23 mantissa bits) with integer operations,
+ * so that a part without an FPU calls no soft-float routine. */
 
-/* The largest float below 2^31. */
-#define Q_FLOAT_BOUND 2147483520.0f
+/* A float and its bit pattern (reading the member not last written is
+ * defined in C99 TC3, 6.5.2.3: the bytes reinterpreted); a union instead of
+ * memcpy, which a freestanding build does not expand inline. */
+typedef union {
+    float f;
+    uint32_t bits;
+} float_pun_t;
 
-static int32_t from_scaled_float(float v)
+static uint32_t float_bits(float x)
 {
-    if (!nsnt_isfinite(v) && !(v > 0.0f) && !(v < 0.0f)) {
+    float_pun_t p;
+    p.f = x;
+    return p.bits;
+}
+
+/* The largest magnitude below 2^31 a float holds, 2^31 - 2^7: at shift 7
+ * (the mantissa times 2^7), the mantissa 2^24 - 1 reaches it. */
+#define MANT_ALL_ONES 0xFFFFFFu
+
+/* Returns the shift that makes the mantissa (with its hidden 1) the value
+ * x 2^frac_bits: mant 2^shift. */
+static int32_t value_shift(uint32_t bits, uint16_t frac_bits)
+{
+    return (int32_t)((bits >> 23u) & 0xFFu) - 150 + (int32_t)frac_bits;
+}
+
+int16_t nsnt_q_float_finite(float x)
+{
+    return (int16_t)(((float_bits(x) >> 23u) & 0xFFu) != 0xFFu);
+}
+
+/* Returns x 2^frac_bits rounded to nearest (ties away from zero), saturated
+ * at and beyond 2^31 - 2^7; NaN gives 0. */
+static int32_t from_float(float x, uint16_t frac_bits)
+{
+    const uint32_t bits = float_bits(x);
+    const uint32_t biased = (bits >> 23u) & 0xFFu;
+    const uint32_t mant = (bits & 0x7FFFFFu) | 0x800000u;
+    const int32_t shift = value_shift(bits, frac_bits);
+    int32_t mag;
+    if (biased == 0xFFu && (bits & 0x7FFFFFu) != 0u) {
         return 0; /* NaN */
     }
-    if (v >= Q_FLOAT_BOUND) {
-        return (int32_t)NSNT_Q_MAX;
+    if (biased == 0u || shift < -24) {
+        mag = 0; /* zero, subnormal, or below half an LSB */
+    } else if (shift > 7 || (shift == 7 && mant == MANT_ALL_ONES)) {
+        mag = (int32_t)NSNT_Q_MAX; /* infinite, or at or beyond the bound */
+    } else if (shift >= 0) {
+        mag = (int32_t)(mant << (uint32_t)shift);
+    } else {
+        const uint32_t right = (uint32_t)(-shift);
+        mag = (int32_t)((mant + ((uint32_t)1u << (right - 1u))) >> right);
     }
-    if (v <= -Q_FLOAT_BOUND) {
-        return -(int32_t)NSNT_Q_MAX;
+    return ((bits >> 31u) != 0u) ? -mag : mag;
+}
+
+/* Returns 1 when |x| 2^frac_bits is below 2^31 - 2^7 (finite, unsaturated). */
+static int16_t holds(float x, uint16_t frac_bits)
+{
+    const uint32_t bits = float_bits(x);
+    const uint32_t biased = (bits >> 23u) & 0xFFu;
+    const int32_t shift = value_shift(bits, frac_bits);
+    if (biased == 0u) {
+        return 1;
     }
-    return (int32_t)((v >= 0.0f) ? (v + 0.5f) : (v - 0.5f));
+    return (int16_t)(biased != 0xFFu &&
+                     (shift < 7 || (shift == 7 && ((bits & 0x7FFFFFu) | 0x800000u) != MANT_ALL_ONES)));
+}
+
+/* Returns (float)x 2^-frac_bits, bit for bit: the magnitude rounded to 24
+ * significant bits, to nearest, ties to even, as the int to float
+ * conversion rounds; the scaling by 2^-frac_bits is exact. */
+static float to_float(int32_t x, uint16_t frac_bits)
+{
+    uint32_t mag = (x < 0) ? 0u - (uint32_t)x : (uint32_t)x;
+    uint32_t top = 0u; /* the index of the highest set bit */
+    uint32_t bits;
+    float_pun_t p;
+    if (mag == 0u) {
+        return 0.0f;
+    }
+    if (mag >= ((uint32_t)0x10000u << top)) {
+        top += 16u;
+    }
+    if (mag >= ((uint32_t)0x100u << top)) {
+        top += 8u;
+    }
+    if (mag >= ((uint32_t)0x10u << top)) {
+        top += 4u;
+    }
+    if (mag >= ((uint32_t)0x4u << top)) {
+        top += 2u;
+    }
+    if (mag >= ((uint32_t)0x2u << top)) {
+        top += 1u;
+    }
+    if (top > 23u) {
+        const uint32_t drop = top - 23u;
+        const uint32_t rest = mag & (((uint32_t)1u << drop) - 1u);
+        const uint32_t half = (uint32_t)1u << (drop - 1u);
+        mag >>= drop;
+        if (rest > half || (rest == half && (mag & 1u) != 0u)) {
+            ++mag;
+            if (mag == 0x1000000u) {
+                mag >>= 1u;
+                ++top;
+            }
+        }
+    } else {
+        mag <<= 23u - top;
+    }
+    bits = ((top + 127u - (uint32_t)frac_bits) << 23u) | (mag & 0x7FFFFFu);
+    if (x < 0) {
+        bits |= 0x80000000u;
+    }
+    p.bits = bits;
+    return p.f;
 }
 
 nsnt_q16_t nsnt_q16_from_float(float x)
 {
-    return from_scaled_float(x * 65536.0f);
+    return from_float(x, 16u);
 }
 
 nsnt_q24_t nsnt_q24_from_float(float x)
 {
-    return from_scaled_float(x * 16777216.0f);
+    return from_float(x, 24u);
 }
 
 float nsnt_q16_to_float(nsnt_q16_t x)
 {
-    return (float)x * (1.0f / 65536.0f);
+    return to_float(x, 16u);
 }
 
 float nsnt_q24_to_float(nsnt_q24_t x)
 {
-    return (float)x * (1.0f / 16777216.0f);
+    return to_float(x, 24u);
 }
 
 int16_t nsnt_q16_holds(float x)
 {
-    const float v = x * 65536.0f;
-    return (int16_t)(v < Q_FLOAT_BOUND && v > -Q_FLOAT_BOUND);
+    return holds(x, 16u);
 }
 
 int16_t nsnt_q24_holds(float x)
 {
-    const float v = x * 16777216.0f;
-    return (int16_t)(v < Q_FLOAT_BOUND && v > -Q_FLOAT_BOUND);
+    return holds(x, 24u);
 }

@@ -3,6 +3,8 @@
 
 #include <stddef.h>
 
+#include "nsnt/fixed/kinematics_q.h"
+
 nsnt_check_t nsnt_tractor_to_q(const nsnt_tractor_t *tractor, nsnt_tractor_q_t *out)
 {
     const float half_track_m = 0.5f * tractor->track_width_m;
@@ -59,19 +61,92 @@ nsnt_scaled_command_q_t nsnt_velocity_scale_q(const nsnt_tractor_q_t *tractor, n
     nsnt_scaled_command_q_t out;
     const nsnt_wheel_speeds_q_t w = nsnt_wheels_from_twist_q(tractor, u0);
     const nsnt_q16_t w_max = tractor->max_wheel_speed_radps;
-    nsnt_q16_t s = (nsnt_q16_t)NSNT_Q16_ONE;
+    const nsnt_q16_t right = nsnt_q_abs(w.right_radps);
+    const nsnt_q16_t left = nsnt_q_abs(w.left_radps);
+    const nsnt_q16_t peak = (right > left) ? right : left;
     out.saturated = (int16_t)(nsnt_q_saturated(w.right_radps) || nsnt_q_saturated(w.left_radps));
-    if (w_max > 0) {
-        const nsnt_q16_t sr = nsnt_q_div(nsnt_q_abs(w.right_radps), w_max, 16u);
-        const nsnt_q16_t sl = nsnt_q_div(nsnt_q_abs(w.left_radps), w_max, 16u);
-        s = (sr > s) ? sr : s;
-        s = (sl > s) ? sl : s;
+    out.scale = (nsnt_q16_t)NSNT_Q16_ONE;
+    out.u0s = u0;
+    out.wheels = w;
+    if (w_max > 0 && peak > w_max) {
+        /* s = max(1, |w| / omega_m): only a wheel beyond its limit divides
+         * (below it s is 1, and u0 / 1 is u0). */
+        const nsnt_q16_t s = nsnt_q_div(peak, w_max, 16u);
         out.saturated = (int16_t)(out.saturated || nsnt_q_saturated(s));
+        out.scale = s;
+        out.u0s.omega_radps = nsnt_q_div(u0.omega_radps, s, 16u);
+        out.u0s.v_mps = nsnt_q_div(u0.v_mps, s, 16u);
+        out.wheels.right_radps = nsnt_q_div(w.right_radps, s, 16u);
+        out.wheels.left_radps = nsnt_q_div(w.left_radps, s, 16u);
     }
-    out.scale = s;
-    out.u0s.omega_radps = nsnt_q_div(u0.omega_radps, s, 16u);
-    out.u0s.v_mps = nsnt_q_div(u0.v_mps, s, 16u);
-    out.wheels.right_radps = nsnt_q_div(w.right_radps, s, 16u);
-    out.wheels.left_radps = nsnt_q_div(w.left_radps, s, 16u);
+    return out;
+}
+
+/* Returns 1 when v 2^up (v >= 0) is at most limit (>= 0). */
+static int16_t at_most(int32_t v, uint16_t up, int32_t limit)
+{
+    return (int16_t)(up < 31u && v <= (limit >> up));
+}
+
+nsnt_scaled_command_q_t nsnt_velocity_scale_wide_q(const nsnt_tractor_q_t *tractor, const nsnt_twist_wide_q_t *u0)
+{
+    nsnt_scaled_command_q_t out;
+    const nsnt_q16_t w_max = tractor->max_wheel_speed_radps;
+    uint16_t drop = 22u;
+    nsnt_twist_q_t m;
+    nsnt_wheel_speeds_q_t w;
+    nsnt_q16_t peak;
+    uint16_t up;
+    if (u0->exp2 == 0u) {
+        out = nsnt_velocity_scale_q(tractor, nsnt_twist_narrow_q(u0));
+        if (!out.saturated) {
+            return out;
+        }
+    }
+    /* Beyond Q16.16 (a pair halved in the cascade, or a wheel speed beyond
+     * the format before the division by s): mantissas m
+     * below 2^24, read as Q16.16, are u0 2^-up; the wheels are linear in
+     * u0 and the scaled command u0 omega_m / max|w| is a ratio in which
+     * 2^up cancels. A wheel mantissa at the bound drops 4 bits more. */
+    for (;;) {
+        m.omega_radps = nsnt_q_round_shift(u0->omega_radps, drop);
+        m.v_mps = nsnt_q_round_shift(u0->v_mps, drop);
+        w = nsnt_wheels_from_twist_q(tractor, m);
+        if ((!nsnt_q_saturated(w.right_radps) && !nsnt_q_saturated(w.left_radps)) || drop >= 42u) {
+            break;
+        }
+        drop = (uint16_t)(drop + 4u);
+    }
+    up = (uint16_t)(drop + u0->exp2 - 16u); /* u0 = m 2^up, both in Q16.16 */
+    {
+        const nsnt_q16_t right = nsnt_q_abs(w.right_radps);
+        const nsnt_q16_t left = nsnt_q_abs(w.left_radps);
+        peak = (right > left) ? right : left;
+    }
+    if (w_max > 0 && at_most(peak, up, w_max)) {
+        /* No wheel beyond its limit: u0 unscaled, as far as Q16.16 holds it. */
+        return nsnt_velocity_scale_q(tractor, nsnt_twist_narrow_q(u0));
+    }
+    out.saturated = (int16_t)(w_max <= 0 || peak == 0 || nsnt_q_saturated(w.right_radps) ||
+                              nsnt_q_saturated(w.left_radps));
+    if (out.saturated) {
+        const nsnt_twist_q_t zero = {0, 0};
+        const nsnt_wheel_speeds_q_t still = {0, 0};
+        out.u0s = zero;
+        out.wheels = still;
+        out.scale = (nsnt_q16_t)NSNT_Q_MAX;
+        return out;
+    }
+    out.u0s.omega_radps = nsnt_q_div64((int64_t)m.omega_radps * w_max, peak, 0u);
+    out.u0s.v_mps = nsnt_q_div64((int64_t)m.v_mps * w_max, peak, 0u);
+    out.wheels.right_radps = nsnt_q_div64((int64_t)w.right_radps * w_max, peak, 0u);
+    out.wheels.left_radps = nsnt_q_div64((int64_t)w.left_radps * w_max, peak, 0u);
+    /* s = max|w| / omega_m = peak 2^up / omega_m, saturated at the Q16.16
+     * bound (32768): the scaled command does not depend on it. */
+    {
+        const nsnt_q16_t s0 = nsnt_q_div(peak, w_max, 16u);
+        out.scale = (up < 31u && s0 <= ((int32_t)NSNT_Q_MAX >> up)) ? (nsnt_q16_t)(s0 * ((int32_t)1 << up))
+                                                                  : (nsnt_q16_t)NSNT_Q_MAX;
+    }
     return out;
 }

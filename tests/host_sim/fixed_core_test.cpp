@@ -94,23 +94,47 @@ TEST(FixedCoreTask, RefusesWhatTheFormatsCannotHoldAndNamesTheTrailer) {
     EXPECT_EQ(task.core, NSNT_CORE_FIXED);
 }
 
-// A guidance error far beyond any tracking saturates the fixed cascade: the
-// command is zero, finite, and flagged, never a wrapped number.
+// One period of EA's task on the given core, from pose (x, y) with bent joints.
+static nsnt_status_t far_step(const nsnt_controller_cfg_t &cfg, nsnt_core_t core, nsnt_control_task_t *task,
+                              float x_m, float y_m) {
+    nsnt_hal_host_reset();
+    EXPECT_EQ(nsnt_control_task_init(task, &cfg).status, NSNT_OK);
+    EXPECT_EQ(nsnt_control_task_use_core(task, core).status, NSNT_OK);
+    const float beta[3] = {0.3f, 0.3f, 0.3f};
+    nsnt_hal_host_set_joint_angles(beta, 3, 1);
+    const nsnt_pose_t far{0.0f, x_m, y_m};
+    nsnt_hal_host_set_guidance_pose(&far, 1);
+    nsnt_hal_host_set_time_us(0u);
+    return nsnt_control_task_step(task);
+}
+
+// A gain near 1e3 per stage takes u_0 far beyond Q16.16: the fixed core
+// scales it before narrowing, to the float core's wheel-limited command.
+TEST(FixedCoreTask, AU0BeyondQ16IsScaledLikeTheFloatCore) {
+    const Scenario s = load("EA.yaml");
+    nsnt_controller_cfg_t cfg = controller_cfg(s);
+    cfg.model.Lh_m[0] = 2.0e-4f;
+    cfg.model.Lh_m[1] = 2.0e-4f;
+    static nsnt_control_task_t fl;
+    static nsnt_control_task_t fx;
+    ASSERT_EQ(far_step(cfg, NSNT_CORE_FLOAT, &fl, 1.0f, -1.0f), NSNT_OK);
+    ASSERT_EQ(far_step(cfg, NSNT_CORE_FIXED, &fx, 1.0f, -1.0f), NSNT_OK);
+    EXPECT_GT(std::fabs(fl.telemetry.u0_raw.omega_radps), 32768.0f); // beyond Q16.16
+    EXPECT_GT(fl.telemetry.scale, 1.0f);
+    EXPECT_NEAR(fx.telemetry.wheel_right_radps, fl.telemetry.wheel_right_radps, 1.0e-3);
+    EXPECT_NEAR(fx.telemetry.wheel_left_radps, fl.telemetry.wheel_left_radps, 1.0e-3);
+    EXPECT_NEAR(fx.telemetry.u0_cmd.omega_radps, fl.telemetry.u0_cmd.omega_radps, 1.0e-3);
+    EXPECT_NEAR(fx.telemetry.u0_cmd.v_mps, fl.telemetry.u0_cmd.v_mps, 1.0e-3);
+}
+
+// A Phi beyond Q8.24 (a heading gain of 1e3 on a 141 m error) saturates the
+// fixed core: the command is zero, finite, and flagged, never a wrapped number.
 TEST(FixedCoreTask, SaturationEndsInAZeroCommandAndAFault) {
     const Scenario s = load("EA.yaml");
     nsnt_controller_cfg_t cfg = controller_cfg(s);
-    cfg.model.Lh_m[0] = 2.0e-4f; // a gain near 1e3 per stage
-    cfg.model.Lh_m[1] = 2.0e-4f;
-    nsnt_hal_host_reset();
+    cfg.outer.samson.xi = 1000.0f;
     static nsnt_control_task_t task;
-    ASSERT_EQ(nsnt_control_task_init(&task, &cfg).status, NSNT_OK);
-    ASSERT_EQ(nsnt_control_task_use_core(&task, NSNT_CORE_FIXED).status, NSNT_OK);
-    const float beta[3] = {0.3f, 0.3f, 0.3f};
-    nsnt_hal_host_set_joint_angles(beta, 3, 1);
-    const nsnt_pose_t far{0.0f, 100.0f, -100.0f};
-    nsnt_hal_host_set_guidance_pose(&far, 1);
-    nsnt_hal_host_set_time_us(0u);
-    const nsnt_status_t st = nsnt_control_task_step(&task);
+    const nsnt_status_t st = far_step(cfg, NSNT_CORE_FIXED, &task, 100.0f, -100.0f);
     EXPECT_EQ(st, NSNT_ERR_Q_SATURATED);
     EXPECT_NE(task.telemetry.faults & NSNT_FAULT_NONFINITE_CMD, 0u);
     EXPECT_TRUE(std::isfinite(task.telemetry.wheel_right_radps));

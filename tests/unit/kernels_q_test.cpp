@@ -155,7 +155,8 @@ struct FixedCore {
         nsnt_twist_q_t u[NSNT_MAX_TRAILERS + 1];
         const nsnt_twist_q24_t p{nsnt_q24_from_float(static_cast<float>(phi.w)),
                                  nsnt_q24_from_float(static_cast<float>(phi.v))};
-        ASSERT_EQ(nsnt_cascade_chain_q(&cq, bq, p, u), 0);
+        nsnt_twist_wide_q_t u0_wide;
+        ASSERT_EQ(nsnt_cascade_chain_q(&cq, bq, p, u, &u0_wide), 0);
         for (uint16_t i = 0; i <= c.n_trailers; ++i)
             out[i] = {u[i].omega_radps / 65536.0, u[i].v_mps / 65536.0};
     }

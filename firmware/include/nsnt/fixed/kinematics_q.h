@@ -59,6 +59,9 @@ int16_t nsnt_chain_propagate_q(const nsnt_chain_q_t *chain, const nsnt_q24_t *be
 /* Returns how many articulations have v_{i-1} v_i < 0, like nsnt_jackknife_count. */
 uint16_t nsnt_jackknife_count_q(uint16_t n_trailers, const nsnt_twist_q_t *u);
 
+/* Returns u in Q16.16, rounded, saturated. */
+nsnt_twist_q_t nsnt_twist_narrow_q(const nsnt_twist_wide_q_t *u);
+
 /* Returns 1 when either component lies at the saturation bound. */
 int16_t nsnt_twist_saturated_q(nsnt_twist_q_t u);
 

@@ -17,7 +17,9 @@
  *
  * The float conversions at the end are for the boundary only (configuration
  * at init, the inputs and outputs of a period): no kernel of the fixed core
- * calls them.
+ * calls them. They work on the float's bit pattern in integers (no
+ * soft-float call on a part without an FPU); float to Q rounds to nearest,
+ * Q to float is bit for bit the C conversion (float)x 2^-frac.
  */
 #ifndef NSNT_FIXED_QMATH_H
 #define NSNT_FIXED_QMATH_H
@@ -38,25 +40,67 @@ typedef uint32_t nsnt_turn_t; /* an angle as a fraction of a turn, 2^32 to the t
 #define NSNT_Q24_PI     52707179L   /* pi in Q8.24 */
 #define NSNT_Q24_TWO_PI 105414357L  /* 2 pi in Q8.24 */
 
+/* The arithmetic of every kernel is inline: a call would cost more than
+ * the operation on a 32-bit core. */
+
 /* Returns v saturated to +-NSNT_Q_MAX. */
-int32_t nsnt_q_sat(int64_t v);
+static inline int32_t nsnt_q_sat(int64_t v)
+{
+    if (v > (int64_t)NSNT_Q_MAX) {
+        return (int32_t)NSNT_Q_MAX;
+    }
+    if (v < -(int64_t)NSNT_Q_MAX) {
+        return -(int32_t)NSNT_Q_MAX;
+    }
+    return (int32_t)v;
+}
 
 /* Returns 1 when x lies at the saturation bound (the stage that made it saturated). */
-int16_t nsnt_q_saturated(int32_t x);
+static inline int16_t nsnt_q_saturated(int32_t x)
+{
+    return (int16_t)(x >= (int32_t)NSNT_Q_MAX || x <= -(int32_t)NSNT_Q_MAX);
+}
 
 /* Returns a + b, a - b, saturated. Any format, the same for both operands. */
-int32_t nsnt_q_add(int32_t a, int32_t b);
-int32_t nsnt_q_sub(int32_t a, int32_t b);
+static inline int32_t nsnt_q_add(int32_t a, int32_t b)
+{
+    return nsnt_q_sat((int64_t)a + (int64_t)b);
+}
+
+static inline int32_t nsnt_q_sub(int32_t a, int32_t b)
+{
+    return nsnt_q_sat((int64_t)a - (int64_t)b);
+}
 
 /* Returns |a| (saturated: |INT32_MIN| is NSNT_Q_MAX). */
-int32_t nsnt_q_abs(int32_t a);
+static inline int32_t nsnt_q_abs(int32_t a)
+{
+    return nsnt_q_sat((a < 0) ? -(int64_t)a : (int64_t)a);
+}
+
+/* Returns v 2^-shift rounded to nearest, ties away from zero, in 64 bits:
+ * the magnitude is shifted, so the rounding is symmetric. shift in 1..62. */
+static inline int64_t nsnt_q_round_shift64(int64_t v, uint16_t shift)
+{
+    const uint64_t half = (uint64_t)1u << (shift - 1u);
+    if (v < 0) {
+        return -(int64_t)(((uint64_t)(-v) + half) >> shift);
+    }
+    return (int64_t)(((uint64_t)v + half) >> shift);
+}
+
+/* Returns v 2^-shift rounded to nearest (v any int64_t product), saturated. */
+static inline int32_t nsnt_q_round_shift(int64_t v, uint16_t shift)
+{
+    return nsnt_q_sat(nsnt_q_round_shift64(v, shift));
+}
 
 /* Returns (a b) 2^-shift rounded to nearest, saturated: a in Qa, b in Qb
  * give Q(a + b - shift). shift in 1..62. */
-int32_t nsnt_q_mul(int32_t a, int32_t b, uint16_t shift);
-
-/* Returns v 2^-shift rounded to nearest (v any int64_t product), saturated. */
-int32_t nsnt_q_round_shift(int64_t v, uint16_t shift);
+static inline int32_t nsnt_q_mul(int32_t a, int32_t b, uint16_t shift)
+{
+    return nsnt_q_round_shift((int64_t)a * (int64_t)b, shift);
+}
 
 /* Returns num 2^shift / den rounded to nearest, saturated; den == 0
  * saturates with the sign of num (0 for 0 / 0). shift in 0..30. */
@@ -86,7 +130,8 @@ nsnt_q24_t nsnt_q_sinc(nsnt_q24_t x_rad);
 
 /* Writes atan2(y, x) [rad, Q8.24] in (-pi, pi] and, when magnitude is not
  * NULL, sqrt(x^2 + y^2) in the format of x and y (saturated), of two values
- * of one format (CORDIC vectoring, 30 iterations). atan2(0, 0) = 0. */
+ * of one format: one division min/max, then a polynomial each for the
+ * angle and the magnitude (docs/fixed-point.md). atan2(0, 0) = 0. */
 void nsnt_q_polar(int32_t y, int32_t x, nsnt_q24_t *angle_rad, int32_t *magnitude);
 
 /* Returns angle shifted by whole turns to lie within pi of near (Q8.24), saturated. */
@@ -98,6 +143,8 @@ nsnt_q16_t nsnt_q16_from_float(float x);
 nsnt_q24_t nsnt_q24_from_float(float x);
 float nsnt_q16_to_float(nsnt_q16_t x);
 float nsnt_q24_to_float(nsnt_q24_t x);
+/* Returns 1 when x is neither NaN nor infinite, from its bit pattern. */
+int16_t nsnt_q_float_finite(float x);
 /* Returns 1 when |x| is below the format's bound (x converts unsaturated). */
 int16_t nsnt_q16_holds(float x);
 int16_t nsnt_q24_holds(float x);

@@ -24,6 +24,14 @@ typedef struct {
     nsnt_q24_t v_mps;       /* [m/s], Q8.24 */
 } nsnt_twist_q24_t;
 
+/* A twist as the cascade carries it, before it is narrowed to Q16.16:
+ * (omega, v) 2^exp2, both Q32.32 and below 2^46 (nsnt/fixed/cascade_q.h). */
+typedef struct {
+    int64_t omega_radps; /* [rad/s], Q32.32, times 2^exp2 */
+    int64_t v_mps;       /* [m/s], Q32.32, times 2^exp2 */
+    uint16_t exp2;
+} nsnt_twist_wide_q_t;
+
 /* q_i = [theta_i x_i y_i] (eq. 2). */
 typedef struct {
     nsnt_q24_t theta_rad; /* [rad], Q8.24, continuous within +-128 rad */

@@ -49,6 +49,14 @@ nsnt_twist_q_t nsnt_twist_from_wheels_q(const nsnt_tractor_q_t *tractor, nsnt_wh
 /* Returns u0 scaled so that no wheel exceeds omega_m, like nsnt_velocity_scale. */
 nsnt_scaled_command_q_t nsnt_velocity_scale_q(const nsnt_tractor_q_t *tractor, nsnt_twist_q_t u0);
 
+/* As nsnt_velocity_scale_q for u0 as the cascade leaves it (wide, beyond
+ * Q16.16's range when its exponent is not 0): the command is scaled before
+ * it is narrowed, so a u0 of any size gives the wheel-limited command of
+ * the float twin; the scale s saturates at 32768 (its format), the command
+ * does not. saturated only when the wheels cannot be formed (no wheel
+ * limit, or a wheel beyond Q16.16 at 20 bits of u0). */
+nsnt_scaled_command_q_t nsnt_velocity_scale_wide_q(const nsnt_tractor_q_t *tractor, const nsnt_twist_wide_q_t *u0);
+
 #ifdef __cplusplus
 }
 #endif
