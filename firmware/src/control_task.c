@@ -63,7 +63,8 @@ static nsnt_fuse_result_t kernel_fuse(nsnt_control_task_t *task, const nsnt_pose
 #if NSNT_WITH_FIXED_CORE
     if (fixed_core(task)) {
         const nsnt_pose_q_t zq = nsnt_pose_to_q(z);
-        const int16_t finite = (int16_t)(nsnt_q_float_finite(z->theta_rad) && nsnt_q_float_finite(z->x_m) && nsnt_q_float_finite(z->y_m));
+        const int16_t finite =
+            (int16_t)(nsnt_q_float_finite(z->theta_rad) && nsnt_q_float_finite(z->x_m) && nsnt_q_float_finite(z->y_m));
         return nsnt_estimator_fuse_q(&task->estimator_q, &zq, capture_us, finite);
     }
 #endif
@@ -186,7 +187,7 @@ static nsnt_status_t kernel_compute(nsnt_control_task_t *task, const nsnt_contro
             in_q.q_N = nsnt_estimator_pose_q(&task->estimator_q);
         }
         (void)nsnt_controller_compute_step_q(&task->cfg_q, &task->ref_gen_q, task->step, &in_q, &out);
-        nsnt_controller_out_q_to_telemetry(&out, task->step, 1.0f / task->cfg.rate_hz, n, in->beta_rad, &in_q.q_N, tm);
+        nsnt_controller_out_q_to_telemetry(&out, task->step, task->dt_s, n, in->beta_rad, &in_q.q_N, tm);
         if (!in_q.finite) {
             tm->q_N = in->q_N; /* the reading as it was: missing or not finite */
         }

@@ -70,11 +70,22 @@ static int16_t joint_limit_reached(const nsnt_controller_cfg_q_t *cfg, const nsn
     return 0;
 }
 
-/* Sets the command of out to a standstill. */
-static void command_zero(nsnt_controller_out_q_t *out)
+/* Sets out to no reference, no error and a standstill, field by field (a
+ * copy of a zero record would be a memcpy call every period). */
+static void clear_out(nsnt_controller_out_q_t *out)
 {
     const nsnt_twist_q_t zero = {0, 0};
+    const nsnt_twist_q24_t zero24 = {0, 0};
+    const nsnt_pose_q_t origin = {0, 0, 0};
+    const nsnt_guidance_error_q_t none = {0, 0, 0};
     const nsnt_wheel_speeds_q_t still = {0, 0};
+    out->ref.pose = origin;
+    out->ref.u = zero24;
+    out->e_N = none;
+    out->phi = zero24;
+    out->u0_raw = zero;
+    out->faults = 0u;
+    out->status = NSNT_OK;
     out->u0_cmd = zero;
     out->scale = (nsnt_q16_t)NSNT_Q16_ONE;
     out->wheels = still;
@@ -84,15 +95,13 @@ static void command_zero(nsnt_controller_out_q_t *out)
 nsnt_status_t nsnt_controller_compute_step_q(const nsnt_controller_cfg_q_t *cfg, nsnt_ref_gen_q_t *gen, uint32_t step,
                                              const nsnt_controller_input_q_t *in, nsnt_controller_out_q_t *out)
 {
-    static const nsnt_controller_out_q_t zero_out; /* no reference, no error, zero command */
     const uint16_t n = cfg->model.n_trailers;
     nsnt_twist_q_t u_chain[NSNT_MAX_TRAILERS + 1];
     nsnt_twist_wide_q_t u0_wide;
     nsnt_scaled_command_q_t scaled;
     int16_t saturated;
 
-    *out = zero_out;
-    command_zero(out);
+    clear_out(out);
     if (nsnt_ref_sample_step_q(gen, step, &out->ref) != NSNT_OK) {
         out->faults |= NSNT_FAULT_REFERENCE;
         out->status = NSNT_ERR_REF_SPEED_ZERO;
@@ -108,9 +117,9 @@ nsnt_status_t nsnt_controller_compute_step_q(const nsnt_controller_cfg_q_t *cfg,
         return out->status;
     }
 
-    out->phi = nsnt_outer_loop_q(&cfg->outer, &out->ref, &in->q_N);                 /* outer loop */
+    out->phi = nsnt_outer_loop_q(&cfg->outer, &out->ref, &in->q_N);                           /* outer loop */
     saturated = nsnt_cascade_chain_q(&cfg->model, in->beta_rad, out->phi, u_chain, &u0_wide); /* eq. (20)/(29) */
-    out->u0_raw = u_chain[0];                                        /* saturated beyond Q16.16 */
+    out->u0_raw = u_chain[0];                                     /* saturated beyond Q16.16 */
     scaled = nsnt_velocity_scale_wide_q(&cfg->tractor, &u0_wide); /* wheel limits, before narrowing */
     if (saturated || scaled.saturated) {
         /* Past the formats' range (a tiny model offset, a huge error): the

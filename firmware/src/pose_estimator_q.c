@@ -6,7 +6,6 @@
 
 #include "nsnt/mathf.h"
 
-
 nsnt_check_t nsnt_estimator_cfg_to_q(const nsnt_estimator_cfg_t *cfg, nsnt_estimator_cfg_q_t *out)
 {
     nsnt_check_t c;

@@ -103,8 +103,8 @@ nsnt_turn_t nsnt_q24_to_turns(nsnt_q24_t angle_rad)
  * unsigned (no shift of a negative value), the offset taken off after. */
 static int32_t mul_q(int32_t a, int32_t b, uint16_t shift)
 {
-    const uint64_t biased = (uint64_t)((int64_t)a * (int64_t)b) + ((uint64_t)1u << 62u) +
-                            ((uint64_t)1u << (shift - 1u));
+    const uint64_t biased =
+        (uint64_t)((int64_t)a * (int64_t)b) + ((uint64_t)1u << 62u) + ((uint64_t)1u << (shift - 1u));
     return (int32_t)((int64_t)(biased >> shift) - ((int64_t)1 << (62u - shift)));
 }
 
@@ -133,7 +133,7 @@ void nsnt_q_sincos_turns(nsnt_turn_t turns, nsnt_q24_t *sin_out, nsnt_q24_t *cos
     const uint32_t shifted = turns + 0x20000000u;
     const uint32_t quadrant = shifted >> 30u;
     const int32_t r = (int32_t)(shifted & 0x3FFFFFFFu) - (int32_t)0x20000000; /* |r| <= 2^29 */
-    const int32_t x = (int32_t)(((int64_t)r * PI_Q29) / ((int64_t)1 << 29)); /* r pi / 2^31 rad, Q0.31 */
+    const int32_t x = (int32_t)(((int64_t)r * PI_Q29) / ((int64_t)1 << 29));  /* r pi / 2^31 rad, Q0.31 */
     const int32_t x2 = mul_q(x, x, 31u);
     const int32_t s = x + mul_q(mul_q(x, x2, 31u), S3 + mul_q(x2, S5 + mul_q(x2, S7, 31u), 31u), 31u);
     const int32_t c_less_1 = mul_q(x2, C2 + mul_q(x2, C4 + mul_q(x2, C6 + mul_q(x2, C8, 31u), 31u), 31u), 31u);

@@ -127,8 +127,8 @@ nsnt_scaled_command_q_t nsnt_velocity_scale_wide_q(const nsnt_tractor_q_t *tract
         /* No wheel beyond its limit: u0 unscaled, as far as Q16.16 holds it. */
         return nsnt_velocity_scale_q(tractor, nsnt_twist_narrow_q(u0));
     }
-    out.saturated = (int16_t)(w_max <= 0 || peak == 0 || nsnt_q_saturated(w.right_radps) ||
-                              nsnt_q_saturated(w.left_radps));
+    out.saturated =
+        (int16_t)(w_max <= 0 || peak == 0 || nsnt_q_saturated(w.right_radps) || nsnt_q_saturated(w.left_radps));
     if (out.saturated) {
         const nsnt_twist_q_t zero = {0, 0};
         const nsnt_wheel_speeds_q_t still = {0, 0};
@@ -146,7 +146,7 @@ nsnt_scaled_command_q_t nsnt_velocity_scale_wide_q(const nsnt_tractor_q_t *tract
     {
         const nsnt_q16_t s0 = nsnt_q_div(peak, w_max, 16u);
         out.scale = (up < 31u && s0 <= ((int32_t)NSNT_Q_MAX >> up)) ? (nsnt_q16_t)(s0 * ((int32_t)1 << up))
-                                                                  : (nsnt_q16_t)NSNT_Q_MAX;
+                                                                    : (nsnt_q16_t)NSNT_Q_MAX;
     }
     return out;
 }

@@ -95,8 +95,8 @@ TEST(FixedCoreTask, RefusesWhatTheFormatsCannotHoldAndNamesTheTrailer) {
 }
 
 // One period of EA's task on the given core, from pose (x, y) with bent joints.
-static nsnt_status_t far_step(const nsnt_controller_cfg_t &cfg, nsnt_core_t core, nsnt_control_task_t *task,
-                              float x_m, float y_m) {
+static nsnt_status_t far_step(const nsnt_controller_cfg_t &cfg, nsnt_core_t core, nsnt_control_task_t *task, float x_m,
+                              float y_m) {
     nsnt_hal_host_reset();
     EXPECT_EQ(nsnt_control_task_init(task, &cfg).status, NSNT_OK);
     EXPECT_EQ(nsnt_control_task_use_core(task, core).status, NSNT_OK);

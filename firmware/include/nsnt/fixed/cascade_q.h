@@ -29,8 +29,6 @@ extern "C" {
 int16_t nsnt_cascade_chain_q(const nsnt_chain_q_t *model, const nsnt_q24_t *beta_rad, nsnt_twist_q24_t phi,
                              nsnt_twist_q_t *u_out, nsnt_twist_wide_q_t *u0_wide);
 
-
-
 #ifdef __cplusplus
 }
 #endif
