@@ -11,9 +11,9 @@
  * < 2^63. The low part is truncated (an error below 2^-32). */
 static int64_t mul_entry(int32_t a, int64_t u, uint16_t frac_bits)
 {
-    const int64_t hi = (u - (int64_t)(uint32_t)(u & 0xFFFFFFFFLL)) / 4294967296LL; /* exact */
+    const int32_t hi = (int32_t)((u - (int64_t)(uint32_t)(u & 0xFFFFFFFFLL)) / 4294967296LL); /* exact */
     const int64_t lo = (int64_t)(uint32_t)(u & 0xFFFFFFFFLL);
-    const int64_t high_part = (int64_t)a * hi * ((int64_t)1 << (32u - frac_bits));
+    const int64_t high_part = (int64_t)a * hi * ((int64_t)1 << (32u - frac_bits)); /* a 32 x 32 product */
     const int64_t low_part = ((int64_t)a * lo) / ((int64_t)1 << frac_bits);
     return high_part + low_part;
 }

@@ -124,6 +124,14 @@ static int32_t mul_q(int32_t a, int32_t b, uint16_t shift)
 #define SINC5 ((int32_t)17895697)
 #define SINC7 ((int32_t)-426088)
 
+/* Returns x 2^-7 rounded to nearest (ties up) for |x| <= 2^31 - 2^6: x +
+ * 2^31 + 2^6 in 32 unsigned bits is not negative and does not wrap, and
+ * is shifted unsigned, the offset 2^24 taken off after. */
+static nsnt_q24_t q31_to_q24(int32_t x)
+{
+    return (nsnt_q24_t)(((uint32_t)x + 0x80000040u) >> 7u) - (nsnt_q24_t)0x1000000;
+}
+
 void nsnt_q_sincos_turns(nsnt_turn_t turns, nsnt_q24_t *sin_out, nsnt_q24_t *cos_out)
 {
     /* Octant reduction: shifted by 1/8 turn, the top two bits are the
@@ -137,8 +145,8 @@ void nsnt_q_sincos_turns(nsnt_turn_t turns, nsnt_q24_t *sin_out, nsnt_q24_t *cos
     const int32_t x2 = mul_q(x, x, 31u);
     const int32_t s = x + mul_q(mul_q(x, x2, 31u), S3 + mul_q(x2, S5 + mul_q(x2, S7, 31u), 31u), 31u);
     const int32_t c_less_1 = mul_q(x2, C2 + mul_q(x2, C4 + mul_q(x2, C6 + mul_q(x2, C8, 31u), 31u), 31u), 31u);
-    const nsnt_q24_t s24 = (nsnt_q24_t)nsnt_q_round_shift64(s, 7u);
-    const nsnt_q24_t c24 = (nsnt_q24_t)NSNT_Q24_ONE + (nsnt_q24_t)nsnt_q_round_shift64(c_less_1, 7u);
+    const nsnt_q24_t s24 = q31_to_q24(s);
+    const nsnt_q24_t c24 = (nsnt_q24_t)NSNT_Q24_ONE + q31_to_q24(c_less_1);
     switch (quadrant) {
     case 0u:
         *sin_out = s24;
