@@ -317,6 +317,66 @@ TYPED_TEST(Kernels, CascadeMatchesDoubleWithinItsFormatTimesTheGain)
     EXPECT_LT(worst, 1.0);
 }
 
+// Chains of large gain (N equal trailers of L = 2 Lh, u_0 up to ~1e6): the
+// fixed cascade carries them with its shared exponent and the wide Velocity
+// Scaling Block gives the wheel-limited command of double, never saturated.
+TEST(FixedCascade, ALargeGainChainIsScaledLikeDouble)
+{
+    const nsnt_tractor_t t{0.05f, 0.3f, 10.0f};
+    nsnt_tractor_q_t tq;
+    ASSERT_EQ(nsnt_tractor_to_q(&t, &tq).status, NSNT_OK);
+    std::mt19937 rng(27);
+    std::uniform_real_distribution<float> beta_d(-0.5f, 0.5f);
+    std::uniform_real_distribution<float> phi_d(-0.5f, 0.5f);
+    double worst = 0.0;
+    int beyond_q16 = 0;
+    for (uint16_t n : {3, 10, 15, 20}) {
+        nsnt_chain_t c{};
+        c.n_trailers = n;
+        for (uint16_t i = 0; i < n; ++i) {
+            c.L_m[i] = 0.3f;
+            c.Lh_m[i] = 0.15f;
+        }
+        nsnt_chain_q_t cq;
+        ASSERT_EQ(nsnt_chain_to_q(&c, &cq).status, NSNT_OK);
+        for (int trial = 0; trial < 200; ++trial) {
+            float beta[NSNT_MAX_TRAILERS];
+            nsnt_q24_t bq[NSNT_MAX_TRAILERS];
+            for (uint16_t i = 0; i < n; ++i) {
+                beta[i] = beta_d(rng);
+                bq[i] = nsnt_q24_from_float(beta[i]);
+            }
+            const nsnt_twist_q24_t p{nsnt_q24_from_float(phi_d(rng)), nsnt_q24_from_float(phi_d(rng))};
+            Twist e{p.omega_radps / 16777216.0, p.v_mps / 16777216.0};
+            for (uint16_t i = n; i > 0; --i)
+                e = j_inv_d(c.L_m[i - 1], c.Lh_m[i - 1], beta[i - 1], e);
+            const double r = t.wheel_radius_m, b = t.track_width_m;
+            const double wr_d = (e.v + e.w * b / 2) / r, wl_d = (e.v - e.w * b / 2) / r;
+            const double s_d = std::max({1.0, std::fabs(wr_d) / 10.0, std::fabs(wl_d) / 10.0});
+            beyond_q16 += (std::fabs(e.w) > 32768.0 || std::fabs(e.v) > 32768.0) ? 1 : 0;
+
+            nsnt_twist_q_t u[NSNT_MAX_TRAILERS + 1];
+            nsnt_twist_wide_q_t u0;
+            ASSERT_EQ(nsnt_cascade_chain_q(&cq, bq, p, u, &u0), 0);
+            const nsnt_scaled_command_q_t cmd = nsnt_velocity_scale_wide_q(&tq, &u0);
+            ASSERT_EQ(cmd.saturated, 0) << "N = " << n << ", trial " << trial;
+            // The omega row's entries are Q16.16 (-(L/Lh) cos, sin/Lh): a
+            // relative 2^-16 per stage, to the command of at most omega_m.
+            const double bound = 1.0e-3 + 2.0 * n * std::ldexp(1.0, -16) * 10.0;
+            const double err = std::max({std::fabs(cmd.wheels.right_radps / 65536.0 - wr_d / s_d),
+                                         std::fabs(cmd.wheels.left_radps / 65536.0 - wl_d / s_d),
+                                         std::fabs(cmd.u0s.omega_radps / 65536.0 - e.w / s_d),
+                                         std::fabs(cmd.u0s.v_mps / 65536.0 - e.v / s_d)});
+            worst = std::max(worst, err / bound);
+        }
+    }
+    std::printf("fixed cascade of large gain (N up to 20): worst command error %.3g of its bound 1e-3 + 2 N 2^-16 "
+                "omega_m; %d of 800 u0 beyond Q16.16\n",
+                worst, beyond_q16);
+    EXPECT_GT(beyond_q16, 100); // the wide path is exercised
+    EXPECT_LT(worst, 1.0);
+}
+
 // Phi^S and Kanayama in double (outer_loop.h).
 Twist phi_d(const nsnt_outer_loop_cfg_t &g, const nsnt_ref_sample_t &r, const nsnt_pose_t &q)
 {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <random>
 
 extern "C" {
@@ -183,6 +184,49 @@ TEST(QMath, BoundaryConversionsRoundSaturateAndMapNaNToZero)
     EXPECT_TRUE(nsnt_q16_holds(30000.0f));
     EXPECT_FALSE(nsnt_q24_holds(200.0f));
     EXPECT_FLOAT_EQ(nsnt_q24_to_float(nsnt_q24_from_float(0.75f)), 0.75f);
+}
+
+// The conversions work on the bit pattern: Q to float must be bit for bit
+// the C conversion, float to Q the value rounded to nearest (ties away from
+// zero) and saturated, over random bit patterns of every exponent.
+TEST(QMath, BoundaryConversionsMatchTheArithmeticOnEveryBitPattern)
+{
+    std::mt19937 rng(9);
+    std::uniform_int_distribution<uint32_t> any_bits;
+    std::uniform_int_distribution<int32_t> any(-2147483647, 2147483647);
+    auto bits_of = [](float f) {
+        uint32_t b;
+        std::memcpy(&b, &f, sizeof b);
+        return b;
+    };
+    for (int k = 0; k < 200000; ++k) {
+        const int32_t x = (k % 4 == 0) ? any(rng) >> (k % 31) : any(rng);
+        EXPECT_EQ(bits_of(nsnt_q16_to_float(x)), bits_of(static_cast<float>(x) * (1.0f / 65536.0f))) << x;
+        EXPECT_EQ(bits_of(nsnt_q24_to_float(x)), bits_of(static_cast<float>(x) * (1.0f / 16777216.0f))) << x;
+
+        uint32_t b = any_bits(rng);
+        b = (b & 0x807FFFFFu) | ((100u + b % 60u) << 23u); // exponents around the formats' range
+        float f;
+        std::memcpy(&f, &b, sizeof f);
+        for (int frac : {16, 24}) {
+            const double v = static_cast<double>(f) * std::ldexp(1.0, frac);
+            const double bound = 2147483520.0; // the largest float below 2^31
+            const double r = (std::fabs(v) >= bound) ? std::copysign(2147483647.0, v)
+                                                     : std::copysign(std::floor(std::fabs(v) + 0.5), v);
+            const int32_t q = (frac == 16) ? nsnt_q16_from_float(f) : nsnt_q24_from_float(f);
+            const int16_t holds = (frac == 16) ? nsnt_q16_holds(f) : nsnt_q24_holds(f);
+            EXPECT_EQ(q, static_cast<int32_t>(r)) << f << " Q" << frac;
+            EXPECT_EQ(holds != 0, std::fabs(v) < bound) << f << " Q" << frac;
+        }
+    }
+    EXPECT_EQ(nsnt_q_float_finite(1.0f), 1);
+    EXPECT_EQ(nsnt_q_float_finite(-3.4e38f), 1);
+    EXPECT_EQ(nsnt_q_float_finite(std::nanf("")), 0);
+    EXPECT_EQ(nsnt_q_float_finite(HUGE_VALF), 0);
+    EXPECT_EQ(nsnt_q_float_finite(-HUGE_VALF), 0);
+    EXPECT_EQ(nsnt_q16_from_float(HUGE_VALF), NSNT_Q_MAX);
+    EXPECT_EQ(nsnt_q24_from_float(-HUGE_VALF), -NSNT_Q_MAX);
+    EXPECT_EQ(nsnt_q24_from_float(1.0e-30f), 0);
 }
 
 } // namespace
