@@ -7,6 +7,10 @@ if(NOT NSNT_QEMU_SYSTEM_ARM)
   return()
 endif()
 add_library(nsnt_insn_count MODULE insn_count_plugin.c)
+# qemu-system-arm, which loads it, is not instrumented: the plugin is built
+# without the sanitizer options of an instrumented tree (cmake/NsntSanitize.cmake),
+# whose runtime would have to come first in the process.
+set_target_properties(nsnt_insn_count PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "")
 set_target_properties(nsnt_insn_count PROPERTIES C_STANDARD 11 C_VISIBILITY_PRESET hidden)
 target_compile_options(nsnt_insn_count PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Werror)
 
