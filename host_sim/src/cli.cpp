@@ -44,6 +44,9 @@ struct Args {
     std::string scenario;
     std::optional<double> duration_s;  // --duration
     std::string out_dir;               // --out
+    bool no_trace = false;             // --no-trace
+    long trace_every = 1;              // --trace-every: write every K-th period to trace.csv
+    bool trace_every_given = false;    // --trace-every was on the command line
     bool quiet = false;                // --quiet
     bool ideal = false;                // --ideal
     bool realtime = false;             // --realtime
@@ -103,6 +106,21 @@ void add_options(CLI::App &app, Args &args) {
     app.add_option("--out", args.out_dir, "write DIR/trace.csv and DIR/summary.json (DIR is created)")
         ->type_name("DIR")
         ->check(CLI::Validator(out_dir_problem, ""));
+    app.add_flag("--no-trace", args.no_trace, "with --out: write DIR/summary.json only, no trace.csv")
+        ->disable_flag_override();
+    app.add_option_function<std::string>(
+           "--trace-every",
+           [&args](const std::string &text) {
+               std::string problem;
+               const std::optional<long> every = detail::parse_whole(text, 1, detail::kTraceEveryMax, problem);
+               if (!every) {
+                   throw CLI::ValidationError("--trace-every", problem);
+               }
+               args.trace_every = *every;
+               args.trace_every_given = true;
+           },
+           "with --out: write every K-th period to trace.csv (the periods 0, K, 2K, ...; 1..2^31)")
+        ->type_name("K");
     app.add_option("--can-log", args.can_log,
                    "write every frame of the simulated CAN bus to FILE in candump's log format "
                    "(realistic mode with can.enabled)")
@@ -112,6 +130,30 @@ void add_options(CLI::App &app, Args &args) {
     detail::add_lcm_options(app, args.lcm);
     detail::options_at_most_once(app);
     app.footer(kExitStatus);
+}
+
+// Returns "" when the trace options of args go together; else why not, naming them.
+std::string trace_options_problem(const Args &args) {
+    if (args.no_trace && args.trace_every_given) {
+        return "--no-trace and --trace-every exclude each other (no trace, or every K-th period of one)";
+    }
+    if (args.out_dir.empty() && (args.no_trace || args.trace_every_given)) {
+        return std::string(args.no_trace ? "--no-trace" : "--trace-every") +
+               " needs --out DIR (without it no file is written)";
+    }
+    return "";
+}
+
+// Returns true when no file is left at trace_path (a trace of an earlier run
+// would not match the new summary); else sets error.
+bool remove_stale_trace(const std::string &trace_path, std::string &error) {
+    std::error_code ec;
+    std::filesystem::remove(trace_path, ec);
+    if (ec) {
+        error = "--no-trace: cannot remove the earlier " + trace_path + ": " + ec.message();
+        return false;
+    }
+    return true;
 }
 
 // How reading the command line went.
@@ -161,6 +203,12 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
         break;
     }
 
+    const std::string trace_problem = trace_options_problem(args);
+    if (!trace_problem.empty()) {
+        err << "nsnt-sim: " << trace_problem << "\n";
+        return kExitBadInput;
+    }
+
     ParseOptions parse_options;
     parse_options.duration_override_s = args.duration_s;
     const ParseResult parsed = load_scenario(args.scenario, parse_options);
@@ -188,7 +236,12 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
         trace_path = args.out_dir + "/trace.csv";
         summary_path = args.out_dir + "/summary.json";
         std::string error;
-        if (!trace.open(trace_path, scenario.vehicle.size(), error, !args.ideal)) {
+        if (args.no_trace && !remove_stale_trace(trace_path, error)) {
+            err << "nsnt-sim: " << error << "\n";
+            return kExitIoError;
+        }
+        if (!args.no_trace &&
+            !trace.open(trace_path, scenario.vehicle.size(), error, !args.ideal, args.trace_every)) {
             err << "nsnt-sim: " << error << "\n";
             return kExitIoError;
         }
@@ -210,7 +263,7 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
 
     RunOptions options;
     options.can_log = args.can_log.empty() ? nullptr : &can_log;
-    options.observer = args.out_dir.empty() ? nullptr : &trace;
+    options.observer = args.out_dir.empty() || args.no_trace ? nullptr : &trace;
     options.mode = args.ideal ? Mode::ideal : Mode::realistic;
     options.seed = args.seed;
     SteadyWallClock wall_clock;
@@ -267,7 +320,7 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
         }
     }
     if (!args.quiet) {
-        out << summary_text(scenario, result, args.out_dir);
+        out << summary_text(scenario, result, args.out_dir, !args.no_trace);
     }
     return kExitOk;
 }

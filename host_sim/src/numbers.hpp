@@ -20,6 +20,9 @@ inline constexpr long kExactWholeMax = 9007199254740992L;
 // The largest seed (sensors.seed, --seed), so that a seed reads back as written.
 inline constexpr long kSeedMax = kExactWholeMax;
 
+// The largest --trace-every: a period count that fits any long.
+inline constexpr long kTraceEveryMax = 2147483647L;
+
 // Returns text as a finite number within the controller's float range.
 // Accepted: decimal and exponent forms with an optional sign; YAML's .inf/.nan
 // spellings and nan/inf are read so that the finiteness rule names them.

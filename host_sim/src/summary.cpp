@@ -321,7 +321,7 @@ bool write_summary_json(const std::string &path, const Scenario &scenario, const
     return true;
 }
 
-std::string summary_text(const Scenario &s, const RunResult &r, const std::string &out_dir) {
+std::string summary_text(const Scenario &s, const RunResult &r, const std::string &out_dir, bool with_trace) {
     const Metrics &m = r.metrics;
     std::string t;
     t += format("scenario   %s (%s)\n", s.name.c_str(), s.file.c_str());
@@ -392,7 +392,7 @@ std::string summary_text(const Scenario &s, const RunResult &r, const std::strin
     t += format("wall time  %.3f s (x%.1f real time)\n", r.wall_time_s, r.real_time_factor);
     t += format("verdict    %s: %s\n", verdict_name(m.verdict), m.verdict_reason.c_str());
     if (!out_dir.empty()) {
-        t += "files      " + out_dir + "/trace.csv, " + out_dir + "/summary.json\n";
+        t += "files      " + (with_trace ? out_dir + "/trace.csv, " : std::string()) + out_dir + "/summary.json\n";
     }
     return t;
 }

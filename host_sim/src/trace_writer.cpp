@@ -48,9 +48,15 @@ TraceWriter::~TraceWriter() {
     }
 }
 
-bool TraceWriter::open(const std::string &path, std::size_t n_trailers, std::string &error, bool realistic) {
+bool TraceWriter::open(const std::string &path, std::size_t n_trailers, std::string &error, bool realistic,
+                       long every_k) {
     path_ = path;
     realistic_ = realistic;
+    if (every_k < 1) {
+        error = "cannot write " + path + ": a row every " + std::to_string(every_k) + " periods, it needs >= 1";
+        return false;
+    }
+    every_k_ = every_k;
     if (n_trailers > NSNT_MAX_TRAILERS) {
         error = "cannot write " + path + ": " + std::to_string(n_trailers) + " trailers, at most " +
                 std::to_string(NSNT_MAX_TRAILERS);
@@ -94,7 +100,7 @@ bool TraceWriter::open(const std::string &path, std::size_t n_trailers, std::str
     NSNT_TRACE_##mode(NSNT_TRACE_##kind(value))
 
 void TraceWriter::on_period(const PeriodSample &s) {
-    if (file_ == nullptr || failed_) {
+    if (file_ == nullptr || failed_ || s.k % every_k_ != 0) {
         return;
     }
     if (s.n_trailers != n_trailers_) {

@@ -199,6 +199,61 @@ for k in ("events", "periods"):
     assert isinstance(d["jackknife"][k], int)
 PY
     ;;
+no_trace)
+    # --no-trace: the same summary.json as the run with the trace (wall time and
+    # real-time factor aside), no trace.csv, and an earlier trace.csv removed.
+    for mode in --ideal ""; do
+        # shellcheck disable=SC2086
+        sim "$ea" $mode --duration 4 --out "$work/full" --quiet
+        [ "$rc" -eq 0 ] || fail "full run ($mode) exited $rc: $(cat "$work/err")"
+        mkdir -p "$work/none" && echo "an earlier run" >"$work/none/trace.csv"
+        # shellcheck disable=SC2086
+        sim "$ea" $mode --duration 4 --out "$work/none" --no-trace
+        [ "$rc" -eq 0 ] || fail "--no-trace ($mode) exited $rc: $(cat "$work/err")"
+        [ -e "$work/none/trace.csv" ] && fail "--no-trace ($mode) left a trace.csv"
+        [ -s "$work/none/summary.json" ] || fail "--no-trace ($mode) wrote no summary.json"
+        grep -q "files      $work/none/summary.json$" "$work/out" || fail "summary names other files: $(cat "$work/out")"
+        for f in full none; do
+            grep -v -E '"(wall_time_s|real_time_factor)"' "$work/$f/summary.json" >"$work/$f.stripped"
+        done
+        [ "$(grep -c -E '"(wall_time_s|real_time_factor)"' "$work/none/summary.json")" -eq 2 ] ||
+            fail "--no-trace summary lacks the wall time or the real-time factor"
+        cmp -s "$work/full.stripped" "$work/none.stripped" ||
+            fail "--no-trace ($mode) changes summary.json: $(diff "$work/full.stripped" "$work/none.stripped" | head -5)"
+    done
+    # Without --out nothing would be written: refused, naming the option.
+    sim "$ea" --ideal --no-trace
+    [ "$rc" -eq 2 ] || fail "--no-trace without --out exited $rc, want 2"
+    grep -q -- "--no-trace needs --out DIR" "$work/err" || fail "message: $(cat "$work/err")"
+    ;;
+trace_every)
+    # --trace-every K: the header and exactly the rows of the periods 0, K, 2K, ...
+    # of the full trace, byte for byte.
+    sim "$ea" --duration 3 --out "$work/full" --quiet
+    [ "$rc" -eq 0 ] || fail "full run exited $rc: $(cat "$work/err")"
+    for k in 1 7 100 299 300 5000; do
+        sim "$ea" --duration 3 --out "$work/k$k" --quiet --trace-every "$k"
+        [ "$rc" -eq 0 ] || fail "--trace-every $k exited $rc: $(cat "$work/err")"
+        # awk: row r of the file (r >= 2) is period r - 2.
+        awk -v k="$k" 'NR == 1 || (NR - 2) % k == 0' "$work/full/trace.csv" >"$work/want$k"
+        cmp -s "$work/want$k" "$work/k$k/trace.csv" ||
+            fail "--trace-every $k: not every ${k}-th row of the full trace ($(wc -l <"$work/k$k/trace.csv") lines)"
+    done
+    [ "$(wc -l <"$work/k7/trace.csv")" -eq 44 ] || fail "--trace-every 7: $(wc -l <"$work/k7/trace.csv") lines, want 1 + 43"
+    # A bad K is refused naming the option and the value; so is K with --no-trace or without --out.
+    for k in 0 -3 1.5 abc 2147483648 ""; do
+        sim "$ea" --duration 1 --out "$work/bad" --trace-every "$k"
+        [ "$rc" -eq 2 ] || fail "--trace-every '$k' exited $rc, want 2"
+        grep -q -- "--trace-every" "$work/err" || fail "--trace-every '$k': message does not name it: $(cat "$work/err")"
+        [ -z "$k" ] || grep -qF -- "'$k'" "$work/err" || fail "--trace-every '$k': message does not quote it: $(cat "$work/err")"
+    done
+    sim "$ea" --duration 1 --out "$work/bad" --trace-every 2 --no-trace
+    [ "$rc" -eq 2 ] || fail "--trace-every with --no-trace exited $rc, want 2"
+    grep -q -- "--no-trace and --trace-every exclude each other" "$work/err" || fail "message: $(cat "$work/err")"
+    sim "$ea" --duration 1 --trace-every 2
+    [ "$rc" -eq 2 ] || fail "--trace-every without --out exited $rc, want 2"
+    grep -q -- "--trace-every needs --out DIR" "$work/err" || fail "message: $(cat "$work/err")"
+    ;;
 duration_override)
     sim "$ea" --ideal --duration=0.5 --out "$work/run" --quiet
     [ "$rc" -eq 0 ] || fail "exited $rc: $(cat "$work/err")"

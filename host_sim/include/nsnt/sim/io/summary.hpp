@@ -19,6 +19,7 @@ std::string summary_json(const Scenario &scenario, const RunResult &result);
 bool write_summary_json(const std::string &path, const Scenario &scenario, const RunResult &result, std::string &error);
 
 // Returns the human-readable summary (out_dir: where files went, "" for none).
-std::string summary_text(const Scenario &scenario, const RunResult &result, const std::string &out_dir);
+std::string summary_text(const Scenario &scenario, const RunResult &result, const std::string &out_dir,
+                         bool with_trace = true);
 
 } // namespace nsnt::sim

@@ -24,10 +24,13 @@ public:
 
     // Returns true when path was created and the header written; else sets error.
     // realistic: write the realistic mode's extra columns too. n_trailers (at
-    // most NSNT_MAX_TRAILERS) is the width of every row.
-    bool open(const std::string &path, std::size_t n_trailers, std::string &error, bool realistic = false);
+    // most NSNT_MAX_TRAILERS) is the width of every row. every_k >= 1: only the
+    // periods k = 0, every_k, 2 every_k, ... get a row (the rows of the full
+    // trace at those k, unchanged); every_k < 1 is refused with error.
+    bool open(const std::string &path, std::size_t n_trailers, std::string &error, bool realistic = false,
+              long every_k = 1);
 
-    // Writes one row (errors are remembered and reported by close()). A sample
+    // Writes one row for a period the writer keeps (errors are remembered and reported by close()). A sample
     // whose n_trailers differs from open()'s is an error: no row of another
     // width is written, and close() fails naming both counts.
     void on_period(const PeriodSample &sample) override;
@@ -43,6 +46,7 @@ private:
     std::string failure_; // why failed_, when errno does not say
     bool realistic_ = false;
     std::size_t n_trailers_ = 0; // per-trailer columns of the header and of every row
+    long every_k_ = 1;           // a row for the periods k with k % every_k_ == 0
 };
 
 } // namespace nsnt::sim
