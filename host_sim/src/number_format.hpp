@@ -5,12 +5,73 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
 
 namespace nsnt::sim::detail {
 
+// A 128-bit unsigned integer (GCC and Clang; __extension__: outside ISO C++).
+__extension__ typedef unsigned __int128 Uint128;
+
+// Returns the 9 significant digits of |value| > 0, correctly rounded (ties to
+// even, as printf), in digits (10^8 <= digits < 10^9) and its decimal exponent
+// in exponent (|value| ~ digits * 10^(exponent - 8)); false when |value| is
+// outside [1e-21, 1e9), where the exact product below could overflow 128 bits.
+// Exact integer arithmetic: |value| = m 2^q, so |value| 10^(8-e) =
+// m 5^(8-e) 2^(q+8-e), a 128-bit product shifted right, whose remainder
+// decides the rounding.
+inline bool g9_digits(double value, std::uint64_t &digits, int &exponent) {
+    const double a = std::fabs(value);
+    if (!(a >= 1e-21 && a < 1e9)) {
+        return false;
+    }
+    int binary_exponent = 0;
+    const double fraction = std::frexp(a, &binary_exponent); // a = fraction 2^binary_exponent, fraction in [0.5, 1)
+    const auto m = static_cast<std::uint64_t>(std::ldexp(fraction, 53)); // exact: 53 bits
+    const int q = binary_exponent - 53;
+    // A first guess of floor(log10(a)), corrected below if one off.
+    int e = static_cast<int>(std::floor((binary_exponent - 1) * 0.30102999566398120));
+    for (int attempt = 0; attempt < 3; ++attempt) {
+        const int k = 8 - e; // 0..30 over the range above
+        Uint128 five = 1;
+        for (int i = 0; i < k; ++i) {
+            five *= 5u;
+        }
+        const Uint128 x = static_cast<Uint128>(m) * five; // < 2^53 5^30 < 2^123
+        const int shift = -(q + k); // > 0 over the range above
+        if (shift <= 0 || shift >= 127) {
+            return false;
+        }
+        auto d = static_cast<std::uint64_t>(x >> shift);
+        const Uint128 rest = x & ((static_cast<Uint128>(1) << shift) - 1u);
+        const Uint128 half = static_cast<Uint128>(1) << (shift - 1);
+        if (d < 100000000u) {
+            --e; // the guess was one high
+            continue;
+        }
+        if (d >= 1000000000u) {
+            ++e; // one low
+            continue;
+        }
+        if (rest > half || (rest == half && (d & 1u) != 0)) {
+            ++d;
+        }
+        if (d == 1000000000u) {
+            d = 100000000u; // 999999999.5 rounds up a decade
+            ++e;
+        }
+        digits = d;
+        exponent = e;
+        return true;
+    }
+    return false;
+}
+
 // Returns a pointer past the last char written: value as %.9g, or "nan"/"inf"/"-inf".
+// The trace's hot path: digits by g9_digits, laid out by printf's %g rules (fixed
+// notation for exponents -4..8, else d.dddde+XX; trailing zeros dropped); other
+// magnitudes by std::to_chars, which gives the same text more slowly.
 inline char *format_g9(char *first, char *last, double value) {
     if (!std::isfinite(value)) {
         const char *text = std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
@@ -18,7 +79,68 @@ inline char *format_g9(char *first, char *last, double value) {
         std::memcpy(first, text, len);
         return first + len;
     }
-    return std::to_chars(first, last, value, std::chars_format::general, 9).ptr;
+    if (value == 0.0) {
+        if (std::signbit(value)) {
+            *first++ = '-';
+        }
+        *first++ = '0';
+        return first;
+    }
+    std::uint64_t d = 0;
+    int e = 0;
+    if (last - first < 24 || !g9_digits(value, d, e)) {
+        return std::to_chars(first, last, value, std::chars_format::general, 9).ptr;
+    }
+    char text[9];
+    for (int i = 8; i >= 0; --i) {
+        text[i] = static_cast<char>('0' + d % 10u);
+        d /= 10u;
+    }
+    int n = 9; // significant digits left once trailing zeros are dropped
+    while (n > 1 && text[n - 1] == '0') {
+        --n;
+    }
+    char *p = first;
+    if (value < 0.0) {
+        *p++ = '-';
+    }
+    if (e >= 0 && e <= 8) {
+        // ddd.ddd: e + 1 digits before the point
+        for (int i = 0; i <= e; ++i) {
+            *p++ = text[i];
+        }
+        if (n > e + 1) {
+            *p++ = '.';
+            for (int i = e + 1; i < n; ++i) {
+                *p++ = text[i];
+            }
+        }
+    } else if (e >= -4 && e < 0) {
+        // 0.000ddd: -e - 1 zeros after the point
+        *p++ = '0';
+        *p++ = '.';
+        for (int i = 0; i < -e - 1; ++i) {
+            *p++ = '0';
+        }
+        for (int i = 0; i < n; ++i) {
+            *p++ = text[i];
+        }
+    } else {
+        // d.ddde-XX, or 1e+09 from a rounding up (the range of g9_digits keeps |e| < 100)
+        *p++ = text[0];
+        if (n > 1) {
+            *p++ = '.';
+            for (int i = 1; i < n; ++i) {
+                *p++ = text[i];
+            }
+        }
+        const int x = e < 0 ? -e : e;
+        *p++ = 'e';
+        *p++ = e < 0 ? '-' : '+';
+        *p++ = static_cast<char>('0' + x / 10);
+        *p++ = static_cast<char>('0' + x % 10);
+    }
+    return p;
 }
 
 // Returns value as %.9g text (C locale), or "nan"/"inf"/"-inf".

@@ -25,6 +25,9 @@ target_link_libraries(summary_json_test PRIVATE nlohmann_json::nlohmann_json) # 
 nsnt_sim_test(cli_options_test cli_options_test.cpp)
 target_include_directories(cli_options_test PRIVATE ${NSNT_SOURCE_DIR}/host_sim/src)
 target_link_libraries(cli_options_test PRIVATE CLI11::CLI11)
+# The trace's %.9g number formatter against std::to_chars (host_sim/src/number_format.hpp).
+nsnt_sim_test(number_format_test number_format_test.cpp)
+target_include_directories(number_format_test PRIVATE ${NSNT_SOURCE_DIR}/host_sim/src)
 # The per-period record as trace.csv gets it (nsnt/sim/run/record.hpp).
 nsnt_sim_test(record_test record_test.cpp)
 # The realistic mode: its models, and its closed loop (docs/realistic_mode.md).
