@@ -14,6 +14,15 @@ namespace nsnt::sim::detail {
 // A 128-bit unsigned integer (GCC and Clang; __extension__: outside ISO C++).
 __extension__ typedef unsigned __int128 Uint128;
 
+// 5^k for k = 0..30 (5^30 < 2^70).
+inline constexpr Uint128 kPowersOf5[31] = {
+    1u, 5u, 25u, 125u, 625u, 3125u, 15625u, 78125u, 390625u, 1953125u, 9765625u, 48828125u, 244140625u,
+    1220703125u, 6103515625u, 30517578125u, 152587890625u, 762939453125u, 3814697265625u, 19073486328125u,
+    95367431640625u, 476837158203125u, 2384185791015625u, 11920928955078125u, 59604644775390625u,
+    298023223876953125u, 1490116119384765625u, 7450580596923828125u,
+    static_cast<Uint128>(7450580596923828125u) * 5u, static_cast<Uint128>(7450580596923828125u) * 25u,
+    static_cast<Uint128>(7450580596923828125u) * 125u};
+
 // Returns the 9 significant digits of |value| > 0, correctly rounded (ties to
 // even, as printf), in digits (10^8 <= digits < 10^9) and its decimal exponent
 // in exponent (|value| ~ digits * 10^(exponent - 8)); false when |value| is
@@ -26,19 +35,21 @@ inline bool g9_digits(double value, std::uint64_t &digits, int &exponent) {
     if (!(a >= 1e-21 && a < 1e9)) {
         return false;
     }
-    int binary_exponent = 0;
-    const double fraction = std::frexp(a, &binary_exponent); // a = fraction 2^binary_exponent, fraction in [0.5, 1)
-    const auto m = static_cast<std::uint64_t>(std::ldexp(fraction, 53)); // exact: 53 bits
-    const int q = binary_exponent - 53;
-    // A first guess of floor(log10(a)), corrected below if one off.
-    int e = static_cast<int>(std::floor((binary_exponent - 1) * 0.30102999566398120));
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &a, sizeof bits);
+    const int biased = static_cast<int>(bits >> 52); // a > 0 and normal here
+    const std::uint64_t m = (bits & ((std::uint64_t{1} << 52) - 1u)) | (std::uint64_t{1} << 52);
+    const int q = biased - 1075;        // a = m 2^q
+    const int log2_floor = biased - 1023; // floor(log2(a))
+    // floor(log2_floor log10(2)) (78913 / 2^18 ~ log10(2)): floor(log10(a)) or one
+    // less; corrected below.
+    int e = (log2_floor * 78913) >> 18;
     for (int attempt = 0; attempt < 3; ++attempt) {
         const int k = 8 - e; // 0..30 over the range above
-        Uint128 five = 1;
-        for (int i = 0; i < k; ++i) {
-            five *= 5u;
+        if (k < 0 || k > 30) {
+            return false;
         }
-        const Uint128 x = static_cast<Uint128>(m) * five; // < 2^53 5^30 < 2^123
+        const Uint128 x = static_cast<Uint128>(m) * kPowersOf5[k]; // < 2^53 5^30 < 2^123
         const int shift = -(q + k); // > 0 over the range above
         if (shift <= 0 || shift >= 127) {
             return false;
