@@ -27,7 +27,9 @@ Plant::Plant(Chain chain, double rate_hz)
     const Eigen::Index n = static_cast<Eigen::Index>(chain_.size()) + 3;
     q_ = Eigen::VectorXd::Zero(n);
     k1_ = k2_ = k3_ = k4_ = tmp_ = Eigen::VectorXd::Zero(n);
-    twists_.assign(chain_.size() + 1, Twist::Zero());
+    for (const Trailer &t : chain_) {
+        joints_.push_back(Joint{-t.Lh_m / t.L_m, t.L_m, t.Lh_m});
+    }
 }
 
 void Plant::reset(const std::vector<double> &beta_rad, const Pose &q_N) {
@@ -46,28 +48,60 @@ void Plant::reset(const std::vector<double> &beta_rad, const Pose &q_N) {
 }
 
 void Plant::derivative(const Eigen::VectorXd &q, const Twist &u0, Eigen::VectorXd &q_dot) const {
-    const std::size_t n = chain_.size();
-    propagate(chain_, q.data(), u0, twists_.data());
-    for (std::size_t i = 1; i <= n; ++i) {
-        q_dot(static_cast<Eigen::Index>(i - 1)) = twists_[i - 1](0) - twists_[i](0);
+    derivative_of(q.data(), u0(0), u0(1), q_dot.data());
+}
+
+void Plant::derivative_of(const double *q, double omega_0_radps, double v_0_mps, double *q_dot) const {
+    // u_i = J(beta_i) u_{i-1} (chain.cpp's joint matrix, term by term in the same
+    // order, so the result is the same to the last bit): [-Lh/L cos, sin/L; Lh sin, cos].
+    const std::size_t n = joints_.size();
+    double omega_radps = omega_0_radps;
+    double v_mps = v_0_mps;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Joint &j = joints_[i];
+        const double c = std::cos(q[i]);
+        const double s = std::sin(q[i]);
+        const double omega_next_radps = j.minus_Lh_over_L * c * omega_radps + s / j.L_m * v_mps;
+        const double v_next_mps = j.Lh_m * s * omega_radps + c * v_mps;
+        q_dot[i] = omega_radps - omega_next_radps;
+        omega_radps = omega_next_radps;
+        v_mps = v_next_mps;
     }
-    const Eigen::Index k = static_cast<Eigen::Index>(n);
-    const double theta_N = q(k);
-    const Twist &u_N = twists_[n];
-    q_dot(k) = u_N(0);
-    q_dot(k + 1) = u_N(1) * std::cos(theta_N);
-    q_dot(k + 2) = u_N(1) * std::sin(theta_N);
+    const double theta_N = q[n];
+    q_dot[n] = omega_radps;
+    q_dot[n + 1] = v_mps * std::cos(theta_N);
+    q_dot[n + 2] = v_mps * std::sin(theta_N);
 }
 
 void Plant::rk4_step(const Twist &u0, double h_s) {
-    derivative(q_, u0, k1_);
-    tmp_ = q_ + 0.5 * h_s * k1_;
-    derivative(tmp_, u0, k2_);
-    tmp_ = q_ + 0.5 * h_s * k2_;
-    derivative(tmp_, u0, k3_);
-    tmp_ = q_ + h_s * k3_;
-    derivative(tmp_, u0, k4_);
-    q_ += (h_s / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
+    // Element by element as the vector expressions q + (h/2) k1, ..., q + (h/6)(k1 + 2 k2 + 2 k3 + k4).
+    const std::size_t size = joints_.size() + 3;
+    const double w = u0(0);
+    const double v = u0(1);
+    double *q = q_.data();
+    double *k1 = k1_.data();
+    double *k2 = k2_.data();
+    double *k3 = k3_.data();
+    double *k4 = k4_.data();
+    double *tmp = tmp_.data();
+    const double half_h_s = 0.5 * h_s;
+    derivative_of(q, w, v, k1);
+    for (std::size_t i = 0; i < size; ++i) {
+        tmp[i] = q[i] + half_h_s * k1[i];
+    }
+    derivative_of(tmp, w, v, k2);
+    for (std::size_t i = 0; i < size; ++i) {
+        tmp[i] = q[i] + half_h_s * k2[i];
+    }
+    derivative_of(tmp, w, v, k3);
+    for (std::size_t i = 0; i < size; ++i) {
+        tmp[i] = q[i] + h_s * k3[i];
+    }
+    derivative_of(tmp, w, v, k4);
+    const double sixth_h_s = h_s / 6.0;
+    for (std::size_t i = 0; i < size; ++i) {
+        q[i] += sixth_h_s * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
 }
 
 void Plant::step_period(const Twist &u0) {

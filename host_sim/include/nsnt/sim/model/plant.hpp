@@ -71,6 +71,17 @@ private:
     // One RK4 step of length h_s with u0 held.
     void rk4_step(const Twist &u0, double h_s);
 
+    // derivative() on raw arrays (q and q_dot of N+3 entries), the tractor twist
+    // as (omega_0 [rad/s], v_0 [m/s]).
+    void derivative_of(const double *q, double omega_0_radps, double v_0_mps, double *q_dot) const;
+
+    // One joint of the chain as the derivative uses it.
+    struct Joint {
+        double minus_Lh_over_L; // -Lh_i / L_i [-]
+        double L_m;             // L_i [m]
+        double Lh_m;            // Lh_i [m]
+    };
+
     Chain chain_;
     double period_s_;     // 1/rate [s]
     int substeps_;        // RK4 steps per control period
@@ -79,7 +90,7 @@ private:
     Eigen::VectorXd q_;   // [beta_1..beta_N [rad], theta_N [rad], x_N [m], y_N [m]], global frame
     // RK4 stages and the twist scratch: sized once so a step never allocates.
     Eigen::VectorXd k1_, k2_, k3_, k4_, tmp_;
-    mutable std::vector<Twist> twists_;
+    std::vector<Joint> joints_; // from chain_, one per trailer
 };
 
 } // namespace nsnt::sim
