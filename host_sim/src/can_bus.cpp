@@ -12,31 +12,59 @@ namespace {
 
 constexpr int kFixedTailBits = 13; // CRC delimiter, ACK slot, ACK delimiter, 7 EOF, 3 intermission
 
-// The bits of a frame from SOF to the end of its CRC (at most 19 + 64 + 15).
-struct FrameBits {
-    std::array<std::uint8_t, 98> bit{};
-    std::size_t n = 0;
-    // Appends the k low bits of v, most significant first.
-    void put(std::uint32_t v, int k) {
-        for (int i = k - 1; i >= 0; --i) {
-            bit[n++] = static_cast<std::uint8_t>((v >> i) & 1u);
-        }
-    }
-};
+constexpr std::uint32_t kCrc15Polynomial = 0x4599u; // x^15 + x^14 + x^10 + x^8 + x^7 + x^4 + x^3 + 1
 
-// Returns the CRC-15 of bits[0, n).
-template <typename Bits>
-std::uint32_t crc15_of(const Bits &bits, std::size_t n) {
-    std::uint32_t crc = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint32_t next = static_cast<std::uint32_t>(bits[i] != 0) ^ ((crc >> 14) & 1u);
+// Returns crc after the k low bits of v, most significant first (CRC-15 of CAN 2.0).
+constexpr std::uint32_t crc15_bits(std::uint32_t crc, std::uint32_t v, int k) {
+    for (int i = k - 1; i >= 0; --i) {
+        const std::uint32_t next = ((v >> i) & 1u) ^ ((crc >> 14) & 1u);
         crc = (crc << 1) & 0x7FFFu;
         if (next != 0u) {
-            crc ^= 0x4599u;
+            crc ^= kCrc15Polynomial;
         }
     }
     return crc;
 }
+
+// The CRC-15 register after eight bits i from zero: eight bits in one look-up.
+constexpr std::array<std::uint16_t, 256> kCrc15ByteTable = [] {
+    std::array<std::uint16_t, 256> table{};
+    for (std::uint32_t i = 0; i < 256u; ++i) {
+        table[i] = static_cast<std::uint16_t>(crc15_bits(0u, i, 8));
+    }
+    return table;
+}();
+
+// Returns crc after the byte b (crc15_bits(crc, b, 8), by table): the register's
+// top eight bits meet b, the rest shifts on.
+constexpr std::uint32_t crc15_byte(std::uint32_t crc, std::uint32_t b) {
+    return ((crc << 8) & 0x7FFFu) ^ kCrc15ByteTable[((crc >> 7) ^ b) & 0xFFu];
+}
+
+// Counts the stuff bits a sender inserts into a bit stream fed to it in pieces:
+// after five equal bits their complement, which itself starts the next run.
+struct StuffCounter {
+    int stuffed = 0;
+    int run = 0;
+    std::uint32_t last = 2; // no bit yet
+    // Feeds the k low bits of v, most significant first.
+    void feed(std::uint32_t v, int k) {
+        for (int i = k - 1; i >= 0; --i) {
+            const std::uint32_t bit = (v >> i) & 1u;
+            if (bit == last) {
+                ++run;
+            } else {
+                last = bit;
+                run = 1;
+            }
+            if (run == 5) {
+                ++stuffed;
+                last = 1u - bit;
+                run = 1;
+            }
+        }
+    }
+};
 
 std::int64_t ns_of_s(double s) {
     return static_cast<std::int64_t>(std::llround(s * 1e9));
@@ -45,38 +73,33 @@ std::int64_t ns_of_s(double s) {
 } // namespace
 
 std::uint32_t can_crc15(const std::vector<int> &bits) {
-    return crc15_of(bits, bits.size());
+    std::uint32_t crc = 0;
+    for (const int bit : bits) {
+        crc = crc15_bits(crc, bit != 0 ? 1u : 0u, 1);
+    }
+    return crc;
 }
 
 int can_frame_bits(const nsnt_can_frame_t &f) {
-    FrameBits b;
-    b.put(0, 1); // SOF
-    b.put(f.id & 0x7FFu, 11);
-    b.put(0, 3); // RTR (data frame), IDE (11-bit identifier), r0
+    // SOF (0), the 11-bit identifier, RTR, IDE and r0 (0: a data frame with an
+    // 11-bit identifier) and the DLC: the frame's first 19 bits.
     const int dlc = std::min<int>(f.dlc, NSNT_CAN_MAX_DLC);
-    b.put(static_cast<std::uint32_t>(dlc), 4);
+    const std::uint32_t head = ((f.id & 0x7FFu) << 7) | static_cast<std::uint32_t>(dlc);
+    // Its CRC-15 covers SOF to the last data bit: 3 bits, then whole bytes.
+    std::uint32_t crc = crc15_bits(0u, head >> 16, 3);
+    crc = crc15_byte(crc, (head >> 8) & 0xFFu);
+    crc = crc15_byte(crc, head & 0xFFu);
     for (int i = 0; i < dlc; ++i) {
-        b.put(f.data[i] & 0xFFu, 8);
+        crc = crc15_byte(crc, f.data[i] & 0xFFu);
     }
-    b.put(crc15_of(b.bit, b.n), 15);
-    // Stuffing: after five equal bits the sender inserts their complement,
-    // which itself starts the next run.
-    int stuffed = 0, run = 0, last = -1;
-    for (std::size_t i = 0; i < b.n; ++i) {
-        const int bit = b.bit[i];
-        if (bit == last) {
-            ++run;
-        } else {
-            last = bit;
-            run = 1;
-        }
-        if (run == 5) {
-            ++stuffed;
-            last = 1 - bit;
-            run = 1;
-        }
+    // Stuffing covers SOF to the end of the CRC.
+    StuffCounter stuffing;
+    stuffing.feed(head, 19);
+    for (int i = 0; i < dlc; ++i) {
+        stuffing.feed(f.data[i] & 0xFFu, 8);
     }
-    return static_cast<int>(b.n) + stuffed + kFixedTailBits;
+    stuffing.feed(crc, 15);
+    return 19 + 8 * dlc + 15 + stuffing.stuffed + kFixedTailBits;
 }
 
 CanBus::CanBus(const CanBusConfig &cfg, std::uint64_t seed)

@@ -23,16 +23,22 @@ void Motor::reset() {
 }
 
 void Motor::step(double voltage_V, double load_torque_Nm, double dt_s) {
+    if (!(dt_s == cached_dt_s_)) {
+        // The factors that depend on the step alone, computed once per step
+        // length (a drive steps at one length): the same expressions, so the
+        // same values, as computing them every step.
+        cached_dt_s_ = dt_s;
+        decay_ = std::exp(-dt_s * p_.resistance_ohm / p_.inductance_H);
+        friction_divisor_ = 1.0 + dt_s * viscous_Nms_ / inertia_kgm2_;
+    }
     const double k = p_.torque_constant_NmpA;
     // In SI units the back-EMF constant equals the torque constant.
     const double i_final_A = (voltage_V - k * speed_radps_) / p_.resistance_ohm;
-    const double decay = std::exp(-dt_s * p_.resistance_ohm / p_.inductance_H);
-    current_A_ = i_final_A + (current_A_ - i_final_A) * decay;
+    current_A_ = i_final_A + (current_A_ - i_final_A) * decay_;
     current_A_ = std::clamp(current_A_, -current_limit_A_, current_limit_A_);
     // Friction implicit: stable for any step, exact at steady state.
     const double before_radps = speed_radps_;
-    speed_radps_ = (speed_radps_ + dt_s * (k * current_A_ - load_torque_Nm) / inertia_kgm2_) /
-                   (1.0 + dt_s * viscous_Nms_ / inertia_kgm2_);
+    speed_radps_ = (speed_radps_ + dt_s * (k * current_A_ - load_torque_Nm) / inertia_kgm2_) / friction_divisor_;
     angle_rad_ += 0.5 * (before_radps + speed_radps_) * dt_s;
 }
 

@@ -28,6 +28,7 @@ double reflected_inertia_kgm2(const DriveConfig &drives, double wheel_radius_m) 
 WheelDrive::WheelDrive(const DriveConfig &drives, double wheel_radius_m)
     : ratio_(drives.gearbox.ratio), efficiency_(drives.gearbox.efficiency), supply_V_(drives.supply_voltage_V),
       rolling_torque_Nm_(drives.load.rolling_resistance * 0.5 * drives.load.mass_kg * kGravityMps2 * wheel_radius_m),
+      efficiency_times_ratio_(efficiency_ * ratio_),
       motor_(drives.motor, reflected_inertia_kgm2(drives, wheel_radius_m), drives.current_limit_A) {}
 
 void WheelDrive::reset() {
@@ -36,7 +37,7 @@ void WheelDrive::reset() {
 
 double WheelDrive::load_torque_Nm() const {
     const double at_wheel = rolling_torque_Nm_ * std::tanh(wheel_speed_radps() / kRollingSmoothingRadps);
-    return at_wheel / (efficiency_ * ratio_);
+    return at_wheel / efficiency_times_ratio_;
 }
 
 void WheelDrive::step(double voltage_V, double dt_s) {

@@ -7,6 +7,8 @@
 
 #include "nsnt/sim/realistic_config.hpp"
 
+#include <limits>
+
 namespace nsnt::sim {
 
 class Motor {
@@ -48,6 +50,10 @@ private:
     double speed_radps_ = 0.0;
     double current_A_ = 0.0;
     double angle_rad_ = 0.0;
+    // step()'s factors for the step length cached_dt_s_ (NaN: none yet).
+    double cached_dt_s_ = std::numeric_limits<double>::quiet_NaN(); // [s]
+    double decay_ = 0.0;            // exp(-dt R / L): the current's decay over one step
+    double friction_divisor_ = 0.0; // 1 + dt b / J: the implicit friction's divisor
 };
 
 } // namespace nsnt::sim

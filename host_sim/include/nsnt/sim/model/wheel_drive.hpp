@@ -41,6 +41,7 @@ private:
     double efficiency_;        // gearbox efficiency
     double supply_V_;          // |voltage| <= supply
     double rolling_torque_Nm_; // rolling resistance torque at the wheel [N m]
+    double efficiency_times_ratio_; // efficiency * ratio: the torque at the shaft is the wheel's over it
     Motor motor_;
 };
 
