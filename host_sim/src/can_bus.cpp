@@ -48,7 +48,7 @@ struct StuffCounter {
     int run = 0;
     std::uint32_t last = 2; // no bit yet
     // Feeds the k low bits of v, most significant first.
-    void feed(std::uint32_t v, int k) {
+    constexpr void feed(std::uint32_t v, int k) {
         for (int i = k - 1; i >= 0; --i) {
             const std::uint32_t bit = (v >> i) & 1u;
             if (bit == last) {
@@ -64,7 +64,52 @@ struct StuffCounter {
             }
         }
     }
+    // Returns the state (last bit, run) as 0..14.
+    constexpr int state() const { return static_cast<int>(last) * 5 + run; }
 };
+
+// For each state (StuffCounter::state()) and byte: the state after feeding the
+// byte (low 8 bits) and the stuff bits it inserted (high 8 bits). Runs of
+// equal bits cross bytes, so the state carries the last bit and the run.
+constexpr std::array<std::uint16_t, 15 * 256> kStuffByteTable = [] {
+    std::array<std::uint16_t, 15 * 256> table{};
+    for (int state = 0; state < 15; ++state) {
+        for (std::uint32_t b = 0; b < 256u; ++b) {
+            StuffCounter c;
+            c.last = static_cast<std::uint32_t>(state / 5);
+            c.run = state % 5;
+            c.feed(b, 8);
+            table[static_cast<std::size_t>(state) * 256u + b] =
+                static_cast<std::uint16_t>(c.state() | (c.stuffed << 8));
+        }
+    }
+    return table;
+}();
+
+// Returns the stuff bits in the bits SOF..CRC: head (19 bits), data bytes
+// data[0, n), crc (15 bits); whole bytes by kStuffByteTable.
+int stuff_bits(std::uint32_t head, const std::uint16_t *data, int n, std::uint32_t crc) {
+    StuffCounter c;
+    c.feed(head >> 16, 3);
+    int state = c.state();
+    int stuffed = c.stuffed;
+    const auto step = [&state, &stuffed](std::uint32_t byte) {
+        const std::uint16_t entry = kStuffByteTable[static_cast<std::size_t>(state) * 256u + (byte & 0xFFu)];
+        state = entry & 0xFF;
+        stuffed += entry >> 8;
+    };
+    step(head >> 8);
+    step(head);
+    for (int i = 0; i < n; ++i) {
+        step(data[i]);
+    }
+    step(crc >> 7);
+    StuffCounter tail;
+    tail.last = static_cast<std::uint32_t>(state / 5);
+    tail.run = state % 5;
+    tail.feed(crc, 7);
+    return stuffed + tail.stuffed;
+}
 
 std::int64_t ns_of_s(double s) {
     return static_cast<std::int64_t>(std::llround(s * 1e9));
@@ -93,13 +138,8 @@ int can_frame_bits(const nsnt_can_frame_t &f) {
         crc = crc15_byte(crc, f.data[i] & 0xFFu);
     }
     // Stuffing covers SOF to the end of the CRC.
-    StuffCounter stuffing;
-    stuffing.feed(head, 19);
-    for (int i = 0; i < dlc; ++i) {
-        stuffing.feed(f.data[i] & 0xFFu, 8);
-    }
-    stuffing.feed(crc, 15);
-    return 19 + 8 * dlc + 15 + stuffing.stuffed + kFixedTailBits;
+    const int stuffed = stuff_bits(head, f.data, dlc, crc);
+    return 19 + 8 * dlc + 15 + stuffed + kFixedTailBits;
 }
 
 CanBus::CanBus(const CanBusConfig &cfg, std::uint64_t seed)
