@@ -13,6 +13,13 @@ constexpr double kGravityMps2 = 9.81;
 // Coulomb-like force has no discontinuity at rest [rad/s].
 constexpr double kRollingSmoothingRadps = 0.05;
 
+// Returns tanh(x). From |x| = 22 on, tanh(x) is within 1e-19 of +-1, whose
+// nearest double is +-1 itself: what std::tanh returns there too, without its
+// exponential.
+double smooth_sign(double x) {
+    return std::fabs(x) >= 22.0 ? std::copysign(1.0, x) : std::tanh(x);
+}
+
 } // namespace
 
 double reflected_inertia_kgm2(const DriveConfig &drives, double wheel_radius_m) {
@@ -36,7 +43,7 @@ void WheelDrive::reset() {
 }
 
 double WheelDrive::load_torque_Nm() const {
-    const double at_wheel = rolling_torque_Nm_ * std::tanh(wheel_speed_radps() / kRollingSmoothingRadps);
+    const double at_wheel = rolling_torque_Nm_ * smooth_sign(wheel_speed_radps() / kRollingSmoothingRadps);
     return at_wheel / efficiency_times_ratio_;
 }
 
