@@ -119,7 +119,8 @@ void add_options(CLI::App &app, Args &args) {
                args.trace_every = *every;
                args.trace_every_given = true;
            },
-           "with --out: write every K-th period to trace.csv (the periods 0, K, 2K, ...; 1..2^31)")
+           "with --out: trace.csv gets the periods 0, K, 2K, ... only (K in\n"
+           "1..2^31-1; summary.json is unchanged)")
         ->type_name("K");
     app.add_option("--can-log", args.can_log,
                    "write every frame of the simulated CAN bus to FILE in candump's log format "
@@ -240,8 +241,7 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
             err << "nsnt-sim: " << error << "\n";
             return kExitIoError;
         }
-        if (!args.no_trace &&
-            !trace.open(trace_path, scenario.vehicle.size(), error, !args.ideal, args.trace_every)) {
+        if (!args.no_trace && !trace.open(trace_path, scenario.vehicle.size(), error, !args.ideal, args.trace_every)) {
             err << "nsnt-sim: " << error << "\n";
             return kExitIoError;
         }

@@ -3,6 +3,7 @@
 // messages, and fixed decimals for the progress line. Internal to nsnt_sim.
 #pragma once
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -15,13 +16,15 @@ namespace nsnt::sim::detail {
 __extension__ typedef unsigned __int128 Uint128;
 
 // 5^k for k = 0..30 (5^30 < 2^70).
-inline constexpr Uint128 kPowersOf5[31] = {
-    1u, 5u, 25u, 125u, 625u, 3125u, 15625u, 78125u, 390625u, 1953125u, 9765625u, 48828125u, 244140625u,
-    1220703125u, 6103515625u, 30517578125u, 152587890625u, 762939453125u, 3814697265625u, 19073486328125u,
-    95367431640625u, 476837158203125u, 2384185791015625u, 11920928955078125u, 59604644775390625u,
-    298023223876953125u, 1490116119384765625u, 7450580596923828125u,
-    static_cast<Uint128>(7450580596923828125u) * 5u, static_cast<Uint128>(7450580596923828125u) * 25u,
-    static_cast<Uint128>(7450580596923828125u) * 125u};
+inline constexpr std::array<Uint128, 31> kPowersOf5 = [] {
+    std::array<Uint128, 31> powers{};
+    Uint128 p = 1u;
+    for (Uint128 &entry : powers) {
+        entry = p;
+        p *= 5u;
+    }
+    return powers;
+}();
 
 // Returns the 9 significant digits of |value| > 0, correctly rounded (ties to
 // even, as printf), in digits (10^8 <= digits < 10^9) and its decimal exponent
@@ -39,7 +42,7 @@ inline bool g9_digits(double value, std::uint64_t &digits, int &exponent) {
     std::memcpy(&bits, &a, sizeof bits);
     const int biased = static_cast<int>(bits >> 52); // a > 0 and normal here
     const std::uint64_t m = (bits & ((std::uint64_t{1} << 52) - 1u)) | (std::uint64_t{1} << 52);
-    const int q = biased - 1075;        // a = m 2^q
+    const int q = biased - 1075;          // a = m 2^q
     const int log2_floor = biased - 1023; // floor(log2(a))
     // floor(log2_floor log10(2)) (78913 / 2^18 ~ log10(2)): floor(log10(a)) or one
     // less; corrected below.
@@ -49,8 +52,8 @@ inline bool g9_digits(double value, std::uint64_t &digits, int &exponent) {
         if (k < 0 || k > 30) {
             return false;
         }
-        const Uint128 x = static_cast<Uint128>(m) * kPowersOf5[k]; // < 2^53 5^30 < 2^123
-        const int shift = -(q + k); // > 0 over the range above
+        const Uint128 x = static_cast<Uint128>(m) * kPowersOf5[static_cast<std::size_t>(k)]; // < 2^53 5^30 < 2^123
+        const int shift = -(q + k);                                                          // > 0 over the range above
         if (shift <= 0 || shift >= 127) {
             return false;
         }

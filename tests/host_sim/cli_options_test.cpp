@@ -217,8 +217,8 @@ TEST(Cli, HelpExits0WithTheExplanations) {
         // The synopsis first, then what the command does; no CLI11 "REQUIRED" marks.
         EXPECT_EQ(out.rfind("usage: nsnt-sim SCENARIO.yaml [--ideal] [--seed N] [--realtime] [--duration S] "
                             "[--out DIR]\n"
-                            "                [--can-log FILE] [--quiet] [--lcm [URL]] [--lcm-log FILE]\n\nRuns the "
-                            "nsnt controller",
+                            "                [--no-trace] [--trace-every K] [--can-log FILE] [--quiet] [--lcm [URL]]\n"
+                            "                [--lcm-log FILE]\n\nRuns the nsnt controller",
                             0),
                   0u)
             << out;

@@ -60,12 +60,39 @@ TEST(NumberFormat, RandomBitPatternsMatchToChars) {
 TEST(NumberFormat, TiesDecadesAndSpecialValuesMatchToChars) {
     // Exact ties at the 9th digit (rounded to even), values that round up a
     // decade, the edges of the fast range, zeros, integers and non-finite values.
-    const std::vector<double> values = {
-        123456789.5, 123456788.5, 999999999.5, 999999999.4, 99999999.95, 9.999999995, 9.9999999949,
-        0.5, 0.25, 0.125, 1e-4, 9.9999999996e-5, 1e-5, 1e-21, 9.99999999e-22, 1e9, 999999999.0, 1e-20,
-        0.0, -0.0, 1.0, -10.0, 16.0, 427.492157, 0.0707106781, 1.122755316866063e-05, 0.01,
-        std::numeric_limits<double>::min(), std::numeric_limits<double>::denorm_min(),
-        std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(), 2.5e15, 1e300};
+    const std::vector<double> values = {123456789.5,
+                                        123456788.5,
+                                        999999999.5,
+                                        999999999.4,
+                                        99999999.95,
+                                        9.999999995,
+                                        9.9999999949,
+                                        0.5,
+                                        0.25,
+                                        0.125,
+                                        1e-4,
+                                        9.9999999996e-5,
+                                        1e-5,
+                                        1e-21,
+                                        9.99999999e-22,
+                                        1e9,
+                                        999999999.0,
+                                        1e-20,
+                                        0.0,
+                                        -0.0,
+                                        1.0,
+                                        -10.0,
+                                        16.0,
+                                        427.492157,
+                                        0.0707106781,
+                                        1.122755316866063e-05,
+                                        0.01,
+                                        std::numeric_limits<double>::min(),
+                                        std::numeric_limits<double>::denorm_min(),
+                                        std::numeric_limits<double>::max(),
+                                        -std::numeric_limits<double>::max(),
+                                        2.5e15,
+                                        1e300};
     for (const double v : values) {
         EXPECT_EQ(fast_g9(v), reference_g9(v)) << v;
         EXPECT_EQ(fast_g9(std::nextafter(v, 2e300)), reference_g9(std::nextafter(v, 2e300))) << v;

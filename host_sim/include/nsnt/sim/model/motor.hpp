@@ -50,10 +50,12 @@ private:
     double speed_radps_ = 0.0;
     double current_A_ = 0.0;
     double angle_rad_ = 0.0;
-    // step()'s factors for the step length cached_dt_s_ (NaN: none yet).
-    double cached_dt_s_ = std::numeric_limits<double>::quiet_NaN(); // [s]
-    double decay_ = 0.0;            // exp(-dt R / L): the current's decay over one step
-    double friction_divisor_ = 0.0; // 1 + dt b / J: the implicit friction's divisor
+    // step()'s factors for the step length cached_dt_s_ [s] (NaN: none yet):
+    // decay_ = exp(-dt R / L), the current's decay over one step, and
+    // friction_divisor_ = 1 + dt b / J, the implicit friction's divisor.
+    double cached_dt_s_ = std::numeric_limits<double>::quiet_NaN();
+    double decay_ = 0.0;
+    double friction_divisor_ = 0.0;
 };
 
 } // namespace nsnt::sim

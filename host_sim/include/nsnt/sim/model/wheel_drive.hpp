@@ -37,10 +37,10 @@ private:
     // Returns the rolling resistance torque at the motor shaft for the present speed [N m].
     double load_torque_Nm() const;
 
-    double ratio_;             // gearbox ratio
-    double efficiency_;        // gearbox efficiency
-    double supply_V_;          // |voltage| <= supply
-    double rolling_torque_Nm_; // rolling resistance torque at the wheel [N m]
+    double ratio_;                  // gearbox ratio
+    double efficiency_;             // gearbox efficiency
+    double supply_V_;               // |voltage| <= supply
+    double rolling_torque_Nm_;      // rolling resistance torque at the wheel [N m]
     double efficiency_times_ratio_; // efficiency * ratio: the torque at the shaft is the wheel's over it
     Motor motor_;
 };
