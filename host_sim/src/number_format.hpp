@@ -82,6 +82,16 @@ inline bool g9_digits(double value, std::uint64_t &digits, int &exponent) {
     return false;
 }
 
+// "00", "01", ..., "99" back to back: two digits per look-up.
+inline constexpr std::array<char, 200> kDigitPairs = [] {
+    std::array<char, 200> pairs{};
+    for (std::size_t i = 0; i < 100u; ++i) {
+        pairs[2u * i] = static_cast<char>('0' + i / 10u);
+        pairs[2u * i + 1u] = static_cast<char>('0' + i % 10u);
+    }
+    return pairs;
+}();
+
 // Returns a pointer past the last char written: value as %.9g, or "nan"/"inf"/"-inf".
 // The trace's hot path: digits by g9_digits, laid out by printf's %g rules (fixed
 // notation for exponents -4..8, else d.dddde+XX; trailing zeros dropped); other
@@ -105,11 +115,17 @@ inline char *format_g9(char *first, char *last, double value) {
     if (last - first < 24 || !g9_digits(value, d, e)) {
         return std::to_chars(first, last, value, std::chars_format::general, 9).ptr;
     }
+    // The nine digits: the first alone, then four pairs from a table of "00".."99".
     char text[9];
-    for (int i = 8; i >= 0; --i) {
-        text[i] = static_cast<char>('0' + d % 10u);
-        d /= 10u;
-    }
+    const auto first_digit = static_cast<std::uint32_t>(d / 100000000u);
+    const auto rest = static_cast<std::uint32_t>(d % 100000000u);
+    text[0] = static_cast<char>('0' + first_digit);
+    const std::uint32_t high = rest / 10000u;
+    const std::uint32_t low = rest % 10000u;
+    std::memcpy(text + 1, &kDigitPairs[2u * (high / 100u)], 2);
+    std::memcpy(text + 3, &kDigitPairs[2u * (high % 100u)], 2);
+    std::memcpy(text + 5, &kDigitPairs[2u * (low / 100u)], 2);
+    std::memcpy(text + 7, &kDigitPairs[2u * (low % 100u)], 2);
     int n = 9; // significant digits left once trailing zeros are dropped
     while (n > 1 && text[n - 1] == '0') {
         --n;
