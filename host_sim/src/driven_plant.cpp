@@ -29,8 +29,7 @@ Twist DrivenPlant::tractor_twist() const {
 void DrivenPlant::step(double voltage_right_V, double voltage_left_V, double dt_s) {
     const double right_before_rad = right_.wheel_angle_rad();
     const double left_before_rad = left_.wheel_angle_rad();
-    right_.step(voltage_right_V, dt_s);
-    left_.step(voltage_left_V, dt_s);
+    WheelDrive::step_both(right_, voltage_right_V, left_, voltage_left_V, dt_s);
     const Twist u0 = twist_of((right_.wheel_angle_rad() - right_before_rad) / dt_s,
                               (left_.wheel_angle_rad() - left_before_rad) / dt_s);
     plant_.advance(u0, dt_s, 1);

@@ -47,12 +47,27 @@ double WheelDrive::load_torque_Nm() const {
     return at_wheel / efficiency_times_ratio_;
 }
 
+int WheelDrive::substeps_for(double dt_s) {
+    return std::max(1, static_cast<int>(std::ceil(dt_s / kMaxSubstepS - 1e-9)));
+}
+
 void WheelDrive::step(double voltage_V, double dt_s) {
     const double v = std::clamp(voltage_V, -supply_V_, supply_V_);
-    const int n = std::max(1, static_cast<int>(std::ceil(dt_s / kMaxSubstepS - 1e-9)));
+    const int n = substeps_for(dt_s);
     const double h_s = dt_s / n;
     for (int i = 0; i < n; ++i) {
         motor_.step(v, load_torque_Nm(), h_s);
+    }
+}
+
+void WheelDrive::step_both(WheelDrive &a, double voltage_a_V, WheelDrive &b, double voltage_b_V, double dt_s) {
+    const double va = std::clamp(voltage_a_V, -a.supply_V_, a.supply_V_);
+    const double vb = std::clamp(voltage_b_V, -b.supply_V_, b.supply_V_);
+    const int n = substeps_for(dt_s);
+    const double h_s = dt_s / n;
+    for (int i = 0; i < n; ++i) {
+        a.motor_.step(va, a.load_torque_Nm(), h_s);
+        b.motor_.step(vb, b.load_torque_Nm(), h_s);
     }
 }
 

@@ -20,6 +20,11 @@ public:
     // supply), in sub-steps of at most kMaxSubstepS.
     void step(double voltage_V, double dt_s);
 
+    // Advances a and b by dt_s as a.step(voltage_a_V, dt_s) and
+    // b.step(voltage_b_V, dt_s) do, to the same bits: their sub-steps taken
+    // in turn, so that the CPU overlaps the two drives' chains of divisions.
+    static void step_both(WheelDrive &a, double voltage_a_V, WheelDrive &b, double voltage_b_V, double dt_s);
+
     // Returns the wheel speed [rad/s].
     double wheel_speed_radps() const { return motor_.speed_radps() / ratio_; }
     // Returns the wheel angle since reset [rad].
@@ -36,6 +41,8 @@ public:
 private:
     // Returns the rolling resistance torque at the motor shaft for the present speed [N m].
     double load_torque_Nm() const;
+    // Returns the sub-steps step() splits dt_s into.
+    static int substeps_for(double dt_s);
 
     double ratio_;                  // gearbox ratio
     double efficiency_;             // gearbox efficiency
