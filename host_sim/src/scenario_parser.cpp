@@ -232,11 +232,18 @@ void check_c2(const Scenario &s, const MapReader &ref_map) {
     const double steps = std::fmin(std::ceil(10.0 * s.duration_s * s.rate_hz), kMaxPeriods);
     const double dt_s = std::fmax(1.0 / (10.0 * s.rate_hz), s.duration_s / steps);
     const long n = static_cast<long>(std::ceil(s.duration_s / dt_s));
+    // The scan compares squared speeds: a float's square is exact in double, so
+    // this is the test |p'| >= limit up to one rounding, without hypot's cost
+    // at every step. A dip is then measured with hypot.
+    const double limit_mps = static_cast<double>(NSNT_REF_MIN_SPEED_MPS);
+    const double limit2_m2ps2 = limit_mps * limit_mps;
     for (long j = 0; j <= n; ++j) {
         const double t_s = std::fmin(static_cast<double>(j) * dt_s, s.duration_s);
         const nsnt_path_point_t p = nsnt_ref_path(&cfg, static_cast<float>(t_s));
-        const double speed_mps = std::hypot(static_cast<double>(p.dx_mps), static_cast<double>(p.dy_mps));
-        if (!(speed_mps >= static_cast<double>(NSNT_REF_MIN_SPEED_MPS))) {
+        const double dx_mps = static_cast<double>(p.dx_mps);
+        const double dy_mps = static_cast<double>(p.dy_mps);
+        if (!(dx_mps * dx_mps + dy_mps * dy_mps >= limit2_m2ps2)) {
+            const double speed_mps = std::hypot(dx_mps, dy_mps);
             // Follow the dip to its bottom: that is where the speed vanishes.
             double t_min_s = t_s, speed_min_mps = speed_mps;
             for (long i = j + 1; i <= n; ++i) {
