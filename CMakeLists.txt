@@ -40,7 +40,7 @@ endif()
 # the core, the host HAL and the simulator is sized by it, so one value for the
 # whole tree. The SIL is built for long chains; an image for a robot (ports/,
 # the F28335) keeps config.h's default or sets its own N. RAM per N on the
-# F28335: docs/architecture.md.
+# F28335: bench/README.md.
 set(NSNT_MAX_TRAILERS 64 CACHE STRING "Largest number of trailers this build handles (1..)")
 if(NOT NSNT_MAX_TRAILERS MATCHES "^[1-9][0-9]*$")
   message(FATAL_ERROR "NSNT_MAX_TRAILERS must be a whole number >= 1, got '${NSNT_MAX_TRAILERS}'")

@@ -206,4 +206,31 @@ TEST(TraceRows, MoreTrailersThanTheRowBufferHoldsAreRefusedAtOpen) {
     EXPECT_NE(error.find(std::to_string(NSNT_MAX_TRAILERS + 1) + " trailers, at most"), std::string::npos) << error;
 }
 
+TEST(TraceRows, EveryKthPeriodOnlyAndAKBelowOneRefusedNamingIt) {
+    const fs::path path = temp_path("trace_every.csv");
+    std::string error;
+    for (const long bad : {0L, -4L}) {
+        nsnt::sim::TraceWriter writer;
+        EXPECT_FALSE(writer.open(path.string(), 2, error, false, bad));
+        EXPECT_NE(error.find("a row every " + std::to_string(bad) + " periods, it needs >= 1"), std::string::npos)
+            << error;
+    }
+    nsnt::sim::TraceWriter writer;
+    ASSERT_TRUE(writer.open(path.string(), 2, error, false, 4)) << error;
+    nsnt::sim::PeriodSample s;
+    s.n_trailers = 2;
+    for (long k = 0; k < 10; ++k) {
+        s.k = k;
+        s.t_s = 0.01 * static_cast<double>(k);
+        writer.on_period(s);
+    }
+    ASSERT_TRUE(writer.close(error)) << error;
+    const std::vector<std::string> lines = read_lines(path);
+    ASSERT_EQ(lines.size(), 4u) << "the header and the periods 0, 4, 8";
+    EXPECT_EQ(lines[1].substr(0, 2), "0,");
+    EXPECT_EQ(lines[2].substr(0, 5), "0.04,");
+    EXPECT_EQ(lines[3].substr(0, 5), "0.08,");
+    fs::remove(path);
+}
+
 } // namespace

@@ -11,7 +11,7 @@
 /* Largest number of trailers N the core is built for. 20 is the robot
  * image's; the CMake build of the tree sets it with its cache variable
  * NSNT_MAX_TRAILERS (64 for the SIL). Storage grows linearly (a few floats per
- * trailer; the F28335's RAM per N is in docs/architecture.md); the practical
+ * trailer; the F28335's RAM per N is in bench/README.md); the practical
  * limit on N is the gain of the J^-1 product, not memory or CPU. */
 #ifndef NSNT_MAX_TRAILERS
 #define NSNT_MAX_TRAILERS 20
