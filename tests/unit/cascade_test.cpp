@@ -3,6 +3,7 @@
 // diagonal a_ii = v_{i-1,r}/Lh_i of eq. (26).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -50,8 +51,10 @@ TEST(Cascade, ExactModelGivesUNEqualPhiThroughRandomChainsUpToTheMaximum)
             const float sign = (trial % 2) ? 1.0f : -1.0f;
             // |Lh| >= 0.5 L keeps prod(L/|Lh|) below 2^20 for N = 20, so a
             // float result stays meaningful (paper-notes: the gain, not CPU,
-            // limits N).
-            const nsnt_chain_t c = nsnt_test::random_chain(rng, n, sign, 0.5f, 0.95f);
+            // limits N); beyond N = 20 (a build with a larger trailer cap)
+            // |Lh| >= 2^(-20/N) L keeps the same bound.
+            const float lh_min_ratio = std::max(0.5f, std::exp2(-20.0f / static_cast<float>(n)));
+            const nsnt_chain_t c = nsnt_test::random_chain(rng, n, sign, lh_min_ratio, 0.95f);
             float beta[NSNT_MAX_TRAILERS];
             for (uint16_t i = 0; i < n; ++i)
                 beta[i] = beta_d(rng);
