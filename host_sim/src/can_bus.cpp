@@ -12,30 +12,103 @@ namespace {
 
 constexpr int kFixedTailBits = 13; // CRC delimiter, ACK slot, ACK delimiter, 7 EOF, 3 intermission
 
-// The bits of a frame from SOF to the end of its CRC (at most 19 + 64 + 15).
-struct FrameBits {
-    std::array<std::uint8_t, 98> bit{};
-    std::size_t n = 0;
-    // Appends the k low bits of v, most significant first.
-    void put(std::uint32_t v, int k) {
-        for (int i = k - 1; i >= 0; --i) {
-            bit[n++] = static_cast<std::uint8_t>((v >> i) & 1u);
-        }
-    }
-};
+constexpr std::uint32_t kCrc15Polynomial = 0x4599u; // x^15 + x^14 + x^10 + x^8 + x^7 + x^4 + x^3 + 1
 
-// Returns the CRC-15 of bits[0, n).
-template <typename Bits>
-std::uint32_t crc15_of(const Bits &bits, std::size_t n) {
-    std::uint32_t crc = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint32_t next = static_cast<std::uint32_t>(bits[i] != 0) ^ ((crc >> 14) & 1u);
+// Returns crc after the k low bits of v, most significant first (CRC-15 of CAN 2.0).
+constexpr std::uint32_t crc15_bits(std::uint32_t crc, std::uint32_t v, int k) {
+    for (int i = k - 1; i >= 0; --i) {
+        const std::uint32_t next = ((v >> i) & 1u) ^ ((crc >> 14) & 1u);
         crc = (crc << 1) & 0x7FFFu;
         if (next != 0u) {
-            crc ^= 0x4599u;
+            crc ^= kCrc15Polynomial;
         }
     }
     return crc;
+}
+
+// The CRC-15 register after eight bits i from zero: eight bits in one look-up.
+constexpr std::array<std::uint16_t, 256> kCrc15ByteTable = [] {
+    std::array<std::uint16_t, 256> table{};
+    for (std::uint32_t i = 0; i < 256u; ++i) {
+        table[i] = static_cast<std::uint16_t>(crc15_bits(0u, i, 8));
+    }
+    return table;
+}();
+
+// Returns crc after the byte b (crc15_bits(crc, b, 8), by table): the register's
+// top eight bits meet b, the rest shifts on.
+constexpr std::uint32_t crc15_byte(std::uint32_t crc, std::uint32_t b) {
+    return ((crc << 8) & 0x7FFFu) ^ kCrc15ByteTable[((crc >> 7) ^ b) & 0xFFu];
+}
+
+// Counts the stuff bits a sender inserts into a bit stream fed to it in pieces:
+// after five equal bits their complement, which itself starts the next run.
+struct StuffCounter {
+    int stuffed = 0;
+    int run = 0;
+    std::uint32_t last = 2; // no bit yet
+    // Feeds the k low bits of v, most significant first.
+    constexpr void feed(std::uint32_t v, int k) {
+        for (int i = k - 1; i >= 0; --i) {
+            const std::uint32_t bit = (v >> i) & 1u;
+            if (bit == last) {
+                ++run;
+            } else {
+                last = bit;
+                run = 1;
+            }
+            if (run == 5) {
+                ++stuffed;
+                last = 1u - bit;
+                run = 1;
+            }
+        }
+    }
+    // Returns the state (last bit, run) as 0..14.
+    constexpr int state() const { return static_cast<int>(last) * 5 + run; }
+};
+
+// For each state (StuffCounter::state()) and byte: the state after feeding the
+// byte (low 8 bits) and the stuff bits it inserted (high 8 bits). Runs of
+// equal bits cross bytes, so the state carries the last bit and the run.
+constexpr std::array<std::uint16_t, 15 * 256> kStuffByteTable = [] {
+    std::array<std::uint16_t, 15 * 256> table{};
+    for (int state = 0; state < 15; ++state) {
+        for (std::uint32_t b = 0; b < 256u; ++b) {
+            StuffCounter c;
+            c.last = static_cast<std::uint32_t>(state / 5);
+            c.run = state % 5;
+            c.feed(b, 8);
+            table[static_cast<std::size_t>(state) * 256u + b] =
+                static_cast<std::uint16_t>(c.state() | (c.stuffed << 8));
+        }
+    }
+    return table;
+}();
+
+// Returns the stuff bits in the bits SOF..CRC: head (19 bits), data bytes
+// data[0, n), crc (15 bits); whole bytes by kStuffByteTable.
+int stuff_bits(std::uint32_t head, const std::uint16_t *data, int n, std::uint32_t crc) {
+    StuffCounter c;
+    c.feed(head >> 16, 3);
+    int state = c.state();
+    int stuffed = c.stuffed;
+    const auto step = [&state, &stuffed](std::uint32_t byte) {
+        const std::uint16_t entry = kStuffByteTable[static_cast<std::size_t>(state) * 256u + (byte & 0xFFu)];
+        state = entry & 0xFF;
+        stuffed += entry >> 8;
+    };
+    step(head >> 8);
+    step(head);
+    for (int i = 0; i < n; ++i) {
+        step(data[i]);
+    }
+    step(crc >> 7);
+    StuffCounter tail;
+    tail.last = static_cast<std::uint32_t>(state / 5);
+    tail.run = state % 5;
+    tail.feed(crc, 7);
+    return stuffed + tail.stuffed;
 }
 
 std::int64_t ns_of_s(double s) {
@@ -45,38 +118,28 @@ std::int64_t ns_of_s(double s) {
 } // namespace
 
 std::uint32_t can_crc15(const std::vector<int> &bits) {
-    return crc15_of(bits, bits.size());
+    std::uint32_t crc = 0;
+    for (const int bit : bits) {
+        crc = crc15_bits(crc, bit != 0 ? 1u : 0u, 1);
+    }
+    return crc;
 }
 
 int can_frame_bits(const nsnt_can_frame_t &f) {
-    FrameBits b;
-    b.put(0, 1); // SOF
-    b.put(f.id & 0x7FFu, 11);
-    b.put(0, 3); // RTR (data frame), IDE (11-bit identifier), r0
+    // SOF (0), the 11-bit identifier, RTR, IDE and r0 (0: a data frame with an
+    // 11-bit identifier) and the DLC: the frame's first 19 bits.
     const int dlc = std::min<int>(f.dlc, NSNT_CAN_MAX_DLC);
-    b.put(static_cast<std::uint32_t>(dlc), 4);
+    const std::uint32_t head = ((f.id & 0x7FFu) << 7) | static_cast<std::uint32_t>(dlc);
+    // Its CRC-15 covers SOF to the last data bit: 3 bits, then whole bytes.
+    std::uint32_t crc = crc15_bits(0u, head >> 16, 3);
+    crc = crc15_byte(crc, (head >> 8) & 0xFFu);
+    crc = crc15_byte(crc, head & 0xFFu);
     for (int i = 0; i < dlc; ++i) {
-        b.put(f.data[i] & 0xFFu, 8);
+        crc = crc15_byte(crc, f.data[i] & 0xFFu);
     }
-    b.put(crc15_of(b.bit, b.n), 15);
-    // Stuffing: after five equal bits the sender inserts their complement,
-    // which itself starts the next run.
-    int stuffed = 0, run = 0, last = -1;
-    for (std::size_t i = 0; i < b.n; ++i) {
-        const int bit = b.bit[i];
-        if (bit == last) {
-            ++run;
-        } else {
-            last = bit;
-            run = 1;
-        }
-        if (run == 5) {
-            ++stuffed;
-            last = 1 - bit;
-            run = 1;
-        }
-    }
-    return static_cast<int>(b.n) + stuffed + kFixedTailBits;
+    // Stuffing covers SOF to the end of the CRC.
+    const int stuffed = stuff_bits(head, f.data, dlc, crc);
+    return 19 + 8 * dlc + 15 + stuffed + kFixedTailBits;
 }
 
 CanBus::CanBus(const CanBusConfig &cfg, std::uint64_t seed)

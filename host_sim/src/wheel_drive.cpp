@@ -13,6 +13,13 @@ constexpr double kGravityMps2 = 9.81;
 // Coulomb-like force has no discontinuity at rest [rad/s].
 constexpr double kRollingSmoothingRadps = 0.05;
 
+// Returns tanh(x). From |x| = 22 on, tanh(x) is within 1e-19 of +-1, whose
+// nearest double is +-1 itself: what std::tanh returns there too, without its
+// exponential.
+double smooth_sign(double x) {
+    return std::fabs(x) >= 22.0 ? std::copysign(1.0, x) : std::tanh(x);
+}
+
 } // namespace
 
 double reflected_inertia_kgm2(const DriveConfig &drives, double wheel_radius_m) {
@@ -28,6 +35,7 @@ double reflected_inertia_kgm2(const DriveConfig &drives, double wheel_radius_m) 
 WheelDrive::WheelDrive(const DriveConfig &drives, double wheel_radius_m)
     : ratio_(drives.gearbox.ratio), efficiency_(drives.gearbox.efficiency), supply_V_(drives.supply_voltage_V),
       rolling_torque_Nm_(drives.load.rolling_resistance * 0.5 * drives.load.mass_kg * kGravityMps2 * wheel_radius_m),
+      efficiency_times_ratio_(efficiency_ * ratio_),
       motor_(drives.motor, reflected_inertia_kgm2(drives, wheel_radius_m), drives.current_limit_A) {}
 
 void WheelDrive::reset() {
@@ -35,16 +43,31 @@ void WheelDrive::reset() {
 }
 
 double WheelDrive::load_torque_Nm() const {
-    const double at_wheel = rolling_torque_Nm_ * std::tanh(wheel_speed_radps() / kRollingSmoothingRadps);
-    return at_wheel / (efficiency_ * ratio_);
+    const double at_wheel = rolling_torque_Nm_ * smooth_sign(wheel_speed_radps() / kRollingSmoothingRadps);
+    return at_wheel / efficiency_times_ratio_;
+}
+
+int WheelDrive::substeps_for(double dt_s) {
+    return std::max(1, static_cast<int>(std::ceil(dt_s / kMaxSubstepS - 1e-9)));
 }
 
 void WheelDrive::step(double voltage_V, double dt_s) {
     const double v = std::clamp(voltage_V, -supply_V_, supply_V_);
-    const int n = std::max(1, static_cast<int>(std::ceil(dt_s / kMaxSubstepS - 1e-9)));
+    const int n = substeps_for(dt_s);
     const double h_s = dt_s / n;
     for (int i = 0; i < n; ++i) {
         motor_.step(v, load_torque_Nm(), h_s);
+    }
+}
+
+void WheelDrive::step_both(WheelDrive &a, double voltage_a_V, WheelDrive &b, double voltage_b_V, double dt_s) {
+    const double va = std::clamp(voltage_a_V, -a.supply_V_, a.supply_V_);
+    const double vb = std::clamp(voltage_b_V, -b.supply_V_, b.supply_V_);
+    const int n = substeps_for(dt_s);
+    const double h_s = dt_s / n;
+    for (int i = 0; i < n; ++i) {
+        a.motor_.step(va, a.load_torque_Nm(), h_s);
+        b.motor_.step(vb, b.load_torque_Nm(), h_s);
     }
 }
 

@@ -7,6 +7,8 @@
 
 #include "nsnt/sim/realistic_config.hpp"
 
+#include <limits>
+
 namespace nsnt::sim {
 
 class Motor {
@@ -48,6 +50,12 @@ private:
     double speed_radps_ = 0.0;
     double current_A_ = 0.0;
     double angle_rad_ = 0.0;
+    // step()'s factors for the step length cached_dt_s_ [s] (NaN: none yet):
+    // decay_ = exp(-dt R / L), the current's decay over one step, and
+    // friction_divisor_ = 1 + dt b / J, the implicit friction's divisor.
+    double cached_dt_s_ = std::numeric_limits<double>::quiet_NaN();
+    double decay_ = 0.0;
+    double friction_divisor_ = 0.0;
 };
 
 } // namespace nsnt::sim
