@@ -50,19 +50,27 @@ endfunction()
 # fixed-point core and on the float core in software float. Measured on this
 # tree (mean / max), budget = measured x 1.02:
 #   target      core   N    mean       max
-#   cortex-m4f  float  1    1418.5     2553
-#   cortex-m4f  float  3    1699.7     2791
-#   cortex-m4f  float 10    2686.6     3626
-#   cortex-m4f  float 20    4090.9     4816
-#   cortex-m3   float  1   15239.7    17472
-#   cortex-m3   float  3   19222.1    21630
-#   cortex-m3   float 10   33338.0    35907
-#   cortex-m3   float 20   51932.8    55230
-nsnt_timing_test(cortex-m4f float 1 1447 2605)
-nsnt_timing_test(cortex-m4f float 3 1734 2847)
-nsnt_timing_test(cortex-m4f float 10 2741 3699)
-nsnt_timing_test(cortex-m4f float 20 4173 4913)
-nsnt_timing_test(cortex-m3 float 1 15545 17822)
-nsnt_timing_test(cortex-m3 float 3 19607 22063)
-nsnt_timing_test(cortex-m3 float 10 34005 36626)
-nsnt_timing_test(cortex-m3 float 20 52972 56335)
+#   cortex-m4f  float  1    1418.3      2552
+#   cortex-m4f  float  3    1699.5      2790
+#   cortex-m4f  float 10    2686.3      3625
+#   cortex-m4f  float 20    4090.7      4815
+#   cortex-m3   fixed  1    5496.3      6824
+#   cortex-m3   fixed  3    6906.9      8525
+#   cortex-m3   fixed 10   12710.0     13598
+#   cortex-m3   fixed 20   19940.8     21541
+#   cortex-m3   float  1   15236.7     17469
+#   cortex-m3   float  3   19219.1     21627
+#   cortex-m3   float 10   33335.0     35904
+#   cortex-m3   float 20   51929.8     55227
+nsnt_timing_test(cortex-m4f float 1 1447 2604)
+nsnt_timing_test(cortex-m4f float 3 1734 2846)
+nsnt_timing_test(cortex-m4f float 10 2741 3698)
+nsnt_timing_test(cortex-m4f float 20 4173 4912)
+nsnt_timing_test(cortex-m3 fixed 1 5607 6961)
+nsnt_timing_test(cortex-m3 fixed 3 7046 8696)
+nsnt_timing_test(cortex-m3 fixed 10 12965 13870)
+nsnt_timing_test(cortex-m3 fixed 20 20340 21972)
+nsnt_timing_test(cortex-m3 float 1 15542 17819)
+nsnt_timing_test(cortex-m3 float 3 19604 22060)
+nsnt_timing_test(cortex-m3 float 10 34002 36623)
+nsnt_timing_test(cortex-m3 float 20 52969 56332)
