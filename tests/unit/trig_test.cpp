@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -45,6 +46,8 @@ TEST(Trig, SincosWithinItsBoundOnADenseGridOfTheFastRange)
             worst_x = x;
         }
     }
+    std::printf("nsnt_sincosf on the fast range: worst error %.3g at x = %.9g (bound %.3g)\n", worst,
+                static_cast<double>(worst_x), static_cast<double>(NSNT_SINCOS_MAX_ERR));
     EXPECT_LE(worst, static_cast<double>(NSNT_SINCOS_MAX_ERR)) << "at x = " << worst_x;
     EXPECT_GT(worst, 0.0) << "a float result is never exact everywhere";
 }
@@ -146,6 +149,8 @@ TEST(Trig, Atan2WithinItsBoundAllRoundTheCircleAndOverMagnitudes)
             worst = std::fmax(worst, atan2_error(y, x));
         }
     }
+    std::printf("nsnt_atan2f round the circle: worst error %.3g rad (bound %.3g)\n", worst,
+                static_cast<double>(NSNT_ATAN2_MAX_ERR));
     EXPECT_LE(worst, static_cast<double>(NSNT_ATAN2_MAX_ERR));
     EXPECT_GT(worst, 0.0);
 }
