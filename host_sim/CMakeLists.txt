@@ -10,6 +10,7 @@ add_library(nsnt_sim STATIC
   # the scenario and its parser (docs/scenarios.md)
   src/numbers.cpp
   src/yaml_reader.cpp
+  src/overrides.cpp
   src/scenario.cpp
   src/scenario_parser.cpp
   src/scenario_realistic_parser.cpp

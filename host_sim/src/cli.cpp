@@ -5,6 +5,7 @@
 #include "lcm_options.hpp"
 #include "number_format.hpp"
 #include "numbers.hpp"
+#include "overrides.hpp"
 
 #include "nsnt/sim/io/lcm_publisher.hpp"
 #include "nsnt/sim/io/summary.hpp"
@@ -21,6 +22,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -54,7 +56,11 @@ struct Args {
     std::optional<std::uint64_t> seed;  // --seed
     LcmOptions lcm;                     // --lcm, --lcm-log
     std::string can_log;                // --can-log
+    std::vector<std::string> settings;  // --set KEY=VALUE, in order
 };
+
+// The name messages and summary.json give a scenario read from stdin ("-").
+constexpr const char *kStdinName = "<stdin>";
 
 // Returns "" when text is a usable --out directory; else why not.
 std::string out_dir_problem(const std::string &text) {
@@ -71,7 +77,8 @@ std::string file_name_problem(const std::string &text) {
 // those of duration.
 void add_options(CLI::App &app, Args &args) {
     detail::set_help_style(app);
-    app.add_option("SCENARIO.yaml", args.scenario, "scenario file (docs/scenarios.md), e.g. scenarios/EA.yaml")
+    app.add_option("SCENARIO.yaml", args.scenario,
+                   "scenario file (docs/scenarios.md), e.g. scenarios/EA.yaml; - reads it from stdin")
         ->required()
         ->type_name("");
     app.add_flag("--ideal", args.ideal,
@@ -143,9 +150,30 @@ void add_options(CLI::App &app, Args &args) {
         ->type_name("FILE")
         ->check(CLI::Validator(file_name_problem, ""));
     app.add_flag("--quiet", args.quiet, "no progress line, no summary on stdout")->disable_flag_override();
+    CLI::Option *set = app.add_option("--set", args.settings,
+                                      "replace the scenario's KEY with VALUE (YAML), checked as in the file;\n"
+                                      "KEY a path such as vehicle.trailers[2].Lh (lists from 0); repeatable")
+                           ->type_name("KEY=VALUE")
+                           ->allow_extra_args(false);
     detail::add_lcm_options(app, args.lcm);
     detail::options_at_most_once(app);
+    set->multi_option_policy(CLI::MultiOptionPolicy::TakeAll); // each --set is one more edit
     app.footer(kExitStatus);
+}
+
+// The resolved scenario's file in --out DIR.
+constexpr const char *kResolvedName = "scenario.yaml";
+
+// Returns true after writing text to path; else sets error.
+bool write_text_file(const std::string &path, const std::string &text, std::string &error) {
+    std::ofstream file(path, std::ios::out | std::ios::trunc | std::ios::binary);
+    file << text;
+    file.close();
+    if (!file) {
+        error = "cannot write " + path + ": " + std::strerror(errno);
+        return false;
+    }
+    return true;
 }
 
 // Returns "" when the trace options of args go together; else why not, naming them.
@@ -225,14 +253,36 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
         return kExitBadInput;
     }
 
+    std::vector<detail::Setting> settings;
+    for (const std::string &argument : args.settings) {
+        detail::Setting setting;
+        std::string problem;
+        if (!detail::parse_setting(argument, setting, problem)) {
+            err << "nsnt-sim: " << problem << "\n";
+            return kExitBadInput;
+        }
+        settings.push_back(setting);
+    }
+    const bool from_stdin = args.scenario == "-";
+    const std::string file = from_stdin ? kStdinName : args.scenario;
+    std::string text;
+    ScenarioError read_error;
+    if (!(from_stdin ? detail::read_stream_text(std::cin, file, text, read_error)
+                     : detail::read_scenario_text(file, text, read_error))) {
+        err << "nsnt-sim: " << read_error.str() << "\n";
+        return kExitBadInput;
+    }
     ParseOptions parse_options;
     parse_options.duration_override_s = args.duration_s;
-    const ParseResult parsed = load_scenario(args.scenario, parse_options);
+    detail::ResolvedTree tree;
+    const ParseResult parsed = detail::parse_scenario_with(text, file, parse_options, settings, tree);
     if (!parsed.ok()) {
         err << "nsnt-sim: " << parsed.error.str() << "\n";
         return kExitBadInput;
     }
     const Scenario &scenario = *parsed.scenario;
+    const std::string resolved = detail::resolved_yaml(tree.root);
+    const Provenance provenance{kResolvedName, detail::sha256_hex(resolved)};
     if (!args.quiet) {
         for (const std::string &w : scenario.warnings) {
             err << "nsnt-sim: warning: " << scenario.file << ": " << w << "\n";
@@ -252,6 +302,10 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
         trace_path = args.out_dir + "/trace.csv";
         summary_path = args.out_dir + "/summary.json";
         std::string error;
+        if (!write_text_file(args.out_dir + "/" + kResolvedName, resolved, error)) {
+            err << "nsnt-sim: " << error << "\n";
+            return kExitIoError;
+        }
         if (args.no_trace && !remove_stale_trace(trace_path, error)) {
             err << "nsnt-sim: " << error << "\n";
             return kExitIoError;
@@ -316,7 +370,7 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
 
     if (!args.out_dir.empty()) {
         std::string error;
-        if (!trace.close(error) || !write_summary_json(summary_path, scenario, result, error)) {
+        if (!trace.close(error) || !write_summary_json(summary_path, scenario, result, error, &provenance)) {
             err << "nsnt-sim: " << error << "\n";
             return kExitIoError;
         }

@@ -2,6 +2,8 @@
 // firmware's float configuration structs.
 #include "nsnt/sim/scenario.hpp"
 
+#include "overrides.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -9,6 +11,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <istream>
 
 namespace nsnt::sim {
 
@@ -26,11 +29,10 @@ std::string ScenarioError::str() const {
 
 namespace {
 
-// Returns a ParseResult holding the error message about the file at path as a whole.
-ParseResult file_error(const std::string &path, const std::string &message) {
-    ParseResult result;
-    result.error = ScenarioError{path, 0, "", message};
-    return result;
+// Returns false after setting error to the message about the file at path as a whole.
+bool file_error(const std::string &path, const std::string &message, ScenarioError &error) {
+    error = ScenarioError{path, 0, "", message};
+    return false;
 }
 
 // Closes a descriptor when it goes out of scope.
@@ -41,37 +43,39 @@ struct FdCloser {
 
 } // namespace
 
-ParseResult load_scenario(const std::string &path, const ParseOptions &options) {
+bool detail::read_scenario_text(const std::string &path, std::string &text, ScenarioError &error) {
     // Non-blocking, so that a FIFO without a writer is refused below rather than waited on.
     const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd < 0) {
-        return file_error(path, std::string("cannot read the file: ") + std::strerror(errno));
+        return file_error(path, std::string("cannot read the file: ") + std::strerror(errno), error);
     }
     const FdCloser closer{fd};
     struct stat st {};
     if (::fstat(fd, &st) != 0) {
-        return file_error(path, std::string("cannot read the file: ") + std::strerror(errno));
+        return file_error(path, std::string("cannot read the file: ") + std::strerror(errno), error);
     }
     // A directory reads as nothing, a FIFO or a device (/dev/zero) may never end.
     if (S_ISDIR(st.st_mode)) {
-        return file_error(path, "cannot read the file: is a directory");
+        return file_error(path, "cannot read the file: is a directory", error);
     }
     if (!S_ISREG(st.st_mode)) {
-        return file_error(path, std::string("cannot read the file: not a regular file (") +
-                                    (S_ISFIFO(st.st_mode)   ? "a FIFO"
-                                     : S_ISCHR(st.st_mode)  ? "a character device"
-                                     : S_ISBLK(st.st_mode)  ? "a block device"
-                                     : S_ISSOCK(st.st_mode) ? "a socket"
-                                                            : "not a file") +
-                                    ")");
+        return file_error(path,
+                          std::string("cannot read the file: not a regular file (") +
+                              (S_ISFIFO(st.st_mode)   ? "a FIFO"
+                               : S_ISCHR(st.st_mode)  ? "a character device"
+                               : S_ISBLK(st.st_mode)  ? "a block device"
+                               : S_ISSOCK(st.st_mode) ? "a socket"
+                                                      : "not a file") +
+                              ")",
+                          error);
     }
     const std::string too_big = "the file is larger than " + std::to_string(kMaxScenarioBytes) +
                                 " bytes (kMaxScenarioBytes; a scenario is a few kilobytes)";
     if (st.st_size > static_cast<off_t>(kMaxScenarioBytes)) {
-        return file_error(path, too_big);
+        return file_error(path, too_big, error);
     }
     // Read at most one byte past the limit: a file that grows while it is read is refused too.
-    std::string text;
+    text.clear();
     char buffer[65536];
     for (;;) {
         const ssize_t n = ::read(fd, buffer, sizeof buffer);
@@ -79,15 +83,42 @@ ParseResult load_scenario(const std::string &path, const ParseOptions &options) 
             continue;
         }
         if (n < 0) {
-            return file_error(path, std::string("cannot read the file: ") + std::strerror(errno));
+            return file_error(path, std::string("cannot read the file: ") + std::strerror(errno), error);
         }
         if (n == 0) {
             break;
         }
         text.append(buffer, static_cast<std::size_t>(n));
         if (text.size() > kMaxScenarioBytes) {
-            return file_error(path, too_big);
+            return file_error(path, too_big, error);
         }
+    }
+    return true;
+}
+
+bool detail::read_stream_text(std::istream &in, const std::string &file, std::string &text, ScenarioError &error) {
+    text.clear();
+    char buffer[65536];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+        text.append(buffer, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > kMaxScenarioBytes) {
+            return file_error(file,
+                              "the input is larger than " + std::to_string(kMaxScenarioBytes) +
+                                  " bytes (kMaxScenarioBytes; a scenario is a few kilobytes)",
+                              error);
+        }
+    }
+    if (in.bad()) {
+        return file_error(file, "cannot read the input", error);
+    }
+    return true;
+}
+
+ParseResult load_scenario(const std::string &path, const ParseOptions &options) {
+    std::string text;
+    ParseResult result;
+    if (!detail::read_scenario_text(path, text, result.error)) {
+        return result;
     }
     return parse_scenario(text, path, options);
 }

@@ -7,6 +7,7 @@
 #include "echo.hpp"
 #include "nsnt/sim/model/angles.hpp"
 #include "number_format.hpp"
+#include "overrides.hpp"
 #include "scenario_realistic_parser.hpp"
 #include "yaml_reader.hpp"
 
@@ -601,22 +602,28 @@ int second_document_line(const std::string &text) {
 
 } // namespace
 
-ParseResult parse_scenario(const std::string &yaml_text, const std::string &file, const ParseOptions &options) {
+namespace {
+
+// Returns true and sets document to the one YAML document in yaml_text; else sets error.
+bool load_document(const std::string &yaml_text, const std::string &file, YAML::Node &document, ScenarioError &error) {
+    // YAML::Load would silently drop every document after the first.
+    if (const int second = second_document_line(yaml_text); second > 0) {
+        error = ScenarioError{file, second, "", "a second YAML document: a scenario file holds exactly one"};
+        return false;
+    }
+    try {
+        document = YAML::Load(yaml_text);
+    } catch (const YAML::ParserException &e) {
+        error = ScenarioError{file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML syntax error: " + e.msg};
+        return false;
+    }
+    return true;
+}
+
+// Returns the scenario in document, or the first problem (the scenario parser's, or one it let escape).
+ParseResult read_document(const YAML::Node &document, const std::string &file, const ParseOptions &options) {
     ParseResult result;
     try {
-        // YAML::Load would silently drop every document after the first.
-        if (const int second = second_document_line(yaml_text); second > 0) {
-            result.error = ScenarioError{file, second, "", "a second YAML document: a scenario file holds exactly one"};
-            return result;
-        }
-        YAML::Node document;
-        try {
-            document = YAML::Load(yaml_text);
-        } catch (const YAML::ParserException &e) {
-            result.error =
-                ScenarioError{file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML syntax error: " + e.msg};
-            return result;
-        }
         result.scenario = read_scenario(document, file, options);
     } catch (const ScenarioFailure &f) {
         result.scenario.reset();
@@ -628,6 +635,31 @@ ParseResult parse_scenario(const std::string &yaml_text, const std::string &file
     } catch (const std::exception &e) {
         result.scenario.reset();
         result.error = ScenarioError{file, 0, "", e.what()};
+    }
+    return result;
+}
+
+} // namespace
+
+ParseResult parse_scenario(const std::string &yaml_text, const std::string &file, const ParseOptions &options) {
+    ParseResult result;
+    YAML::Node document;
+    if (!load_document(yaml_text, file, document, result.error)) {
+        return result;
+    }
+    return read_document(document, file, options);
+}
+
+ParseResult detail::parse_scenario_with(const std::string &yaml_text, const std::string &file,
+                                        const ParseOptions &options, const std::vector<Setting> &settings,
+                                        ResolvedTree &tree) {
+    ParseResult result;
+    if (!load_document(yaml_text, file, tree.root, result.error) || !apply_settings(settings, tree, result.error)) {
+        return result;
+    }
+    result = read_document(tree.root, file, options);
+    if (!result.ok()) {
+        result.error = attribute_error(result.error, tree);
     }
     return result;
 }

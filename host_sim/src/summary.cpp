@@ -168,6 +168,53 @@ void add_realistic(Json &j, const Scenario &s, const RealisticStats &st) {
     add_can(j, s, st.can);
 }
 
+// Adds the initial state, the reference and the sensor settings the run started from.
+void add_inputs(Json &j, const Scenario &s) {
+    j["initial"] = {{"beta_rad", s.initial_beta_rad},
+                    {"pose_offset",
+                     {{"theta_rad", s.pose_offset.theta_rad}, {"x_m", s.pose_offset.x_m}, {"y_m", s.pose_offset.y_m}}}};
+    const Reference &ref = s.reference;
+    Json &reference = j["reference"] = {
+        {"kind", ref.kind == NSNT_REF_LINE ? "line" : "lissajous"},
+        {"direction", ref.direction == NSNT_DIR_BACKWARD ? "backward" : "forward"},
+    };
+    if (ref.kind == NSNT_REF_LINE) {
+        reference["line"] = {{"x0_m", ref.line.x0_m},
+                             {"y0_m", ref.line.y0_m},
+                             {"heading_rad", ref.line.heading_rad},
+                             {"speed_mps", ref.line.speed_mps}};
+    } else {
+        const LissajousRef &l = ref.lissajous;
+        reference["lissajous"] = {{"ax_m", l.ax_m},         {"ay_m", l.ay_m},     {"wx_radps", l.wx_radps},
+                                  {"wy_radps", l.wy_radps}, {"px_rad", l.px_rad}, {"py_rad", l.py_rad},
+                                  {"cx_m", l.cx_m},         {"cy_m", l.cy_m}};
+    }
+    const SensorConfig &sensors = s.realistic.sensors;
+    const CameraConfig &cam = sensors.camera;
+    Json dropouts = Json::array();
+    for (const CameraDropout &d : cam.dropouts) {
+        dropouts.push_back({{"start_s", d.start_s}, {"duration_s", d.duration_s}});
+    }
+    j["sensors"] = {
+        {"seed", sensors.seed},
+        {"wheel_counts_per_rev", sensors.wheel_counts_per_rev},
+        {"joint_bits", sensors.joint_bits},
+        {"joint_offsets_rad", sensors.joint_offsets_rad},
+        {"camera",
+         {{"rate_hz", cam.rate_hz},
+          {"latency_s", cam.latency_s},
+          {"jitter_s", cam.jitter_s},
+          {"jitter_distribution", cam.jitter_distribution == JitterDistribution::gaussian ? "gaussian" : "uniform"},
+          {"sigma_position_m", cam.sigma_position_m},
+          {"sigma_heading_rad", cam.sigma_heading_rad},
+          {"dropout_probability", cam.dropout_probability},
+          {"dropouts", dropouts},
+          {"outlier_probability", cam.outlier_probability},
+          {"outlier_magnitude_m", cam.outlier_magnitude_m},
+          {"outlier_heading_rad", cam.outlier_heading_rad}}},
+    };
+}
+
 // Returns a time of a fault report for JSON: null when it did not happen (-1).
 Json time_or_null(double t_s) {
     return t_s < 0.0 ? Json(nullptr) : Json(t_s);
@@ -234,11 +281,15 @@ const char *sim_version() {
     return NSNT_SIM_VERSION;
 }
 
-std::string summary_json(const Scenario &s, const RunResult &r) {
+std::string summary_json(const Scenario &s, const RunResult &r, const Provenance *provenance) {
     const Metrics &m = r.metrics;
     Json j;
     j["nsnt_sim_version"] = sim_version();
     j["scenario"] = {{"name", s.name}, {"file", s.file}};
+    if (provenance != nullptr) {
+        j["scenario"]["resolved"] = provenance->resolved_file;
+        j["scenario"]["sha256"] = provenance->sha256;
+    }
     j["mode"] = mode_name(r.mode);
     if (r.mode == Mode::realistic) {
         j["seed"] = r.realistic.seed;
@@ -265,6 +316,7 @@ std::string summary_json(const Scenario &s, const RunResult &r) {
           {"max_wheel_speed", s.tractor.max_wheel_speed_radps}}},
     };
     j["model"] = {{"trailers", chain_json(s.model)}};
+    add_inputs(j, s);
     j["warnings"] = s.warnings;
     j["completed"] = r.completed;
     j["periods"] = r.periods;
@@ -305,9 +357,9 @@ std::string summary_json(const Scenario &s, const RunResult &r) {
     return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
-bool write_summary_json(const std::string &path, const Scenario &scenario, const RunResult &result,
-                        std::string &error) {
-    const std::string text = summary_json(scenario, result);
+bool write_summary_json(const std::string &path, const Scenario &scenario, const RunResult &result, std::string &error,
+                        const Provenance *provenance) {
+    const std::string text = summary_json(scenario, result, provenance);
     std::FILE *f = std::fopen(path.c_str(), "wb");
     if (f == nullptr) {
         error = "cannot create " + path + ": " + std::strerror(errno);

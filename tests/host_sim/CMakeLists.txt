@@ -25,6 +25,9 @@ target_link_libraries(summary_json_test PRIVATE nlohmann_json::nlohmann_json) # 
 nsnt_sim_test(cli_options_test cli_options_test.cpp)
 target_include_directories(cli_options_test PRIVATE ${NSNT_SOURCE_DIR}/host_sim/src)
 target_link_libraries(cli_options_test PRIVATE CLI11::CLI11)
+# --set on the scenario tree, its error attribution, and SHA-256 (host_sim/src/overrides.hpp).
+nsnt_sim_test(overrides_test overrides_test.cpp)
+target_include_directories(overrides_test PRIVATE ${NSNT_SOURCE_DIR}/host_sim/src)
 # The trace's %.9g number formatter against std::to_chars (host_sim/src/number_format.hpp).
 nsnt_sim_test(number_format_test number_format_test.cpp)
 target_include_directories(number_format_test PRIVATE ${NSNT_SOURCE_DIR}/host_sim/src)
@@ -64,7 +67,8 @@ set(cli_env "NSNT_SIM=$<TARGET_FILE:nsnt-sim>" "NSNT_SOURCE_DIR=${NSNT_SOURCE_DI
             "NSNT_BAD_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenarios"
             "NSNT_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli" "NSNT_PYTHON3=${NSNT_PYTHON3}")
 foreach(case help bad_args option_forms lcm_forms bad_scenarios missing_file directory special_files repeated_options
-             end_of_options long_values run_out no_trace trace_every duration_override out_unwritable realistic_out seed_bytes realtime)
+             end_of_options long_values run_out no_trace trace_every duration_override out_unwritable realistic_out seed_bytes realtime
+             set_edits set_refused stdin provenance scenario_hash)
   add_test(NAME nsnt_sim_cli.${case} COMMAND bash ${cli_script} ${case})
   # 77: a case that cannot check everything (no python3) reports itself skipped.
   set_tests_properties(nsnt_sim_cli.${case} PROPERTIES ENVIRONMENT "${cli_env}" LABELS host_sim

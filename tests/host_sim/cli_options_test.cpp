@@ -216,13 +216,13 @@ TEST(Cli, HelpExits0WithTheExplanations) {
             EXPECT_NE(out.find(line), std::string::npos) << flag << " lacks '" << line << "':\n" << out;
         }
         // The synopsis first, then what the command does; no CLI11 "REQUIRED" marks.
-        EXPECT_EQ(out.rfind("usage: nsnt-sim SCENARIO.yaml [--ideal] [--core float|fixed] [--seed N] [--realtime] "
-                            "[--duration S]\n"
-                            "                [--out DIR] [--no-trace] [--trace-every K] [--can-log FILE] [--quiet] "
-                            "[--lcm [URL]]\n"
-                            "                [--lcm-log FILE]\n\nRuns the nsnt controller",
-                            0),
-                  0u)
+        EXPECT_EQ(
+            out.rfind("usage: nsnt-sim SCENARIO.yaml [--ideal] [--core float|fixed] [--seed N] [--realtime] "
+                      "[--duration S]\n"
+                      "                [--out DIR] [--no-trace] [--trace-every K] [--can-log FILE] [--quiet]\n"
+                      "                [--set KEY=VALUE] [--lcm [URL]] [--lcm-log FILE]\n\nRuns the nsnt controller",
+                      0),
+            0u)
             << out;
         EXPECT_EQ(out.find("REQUIRED"), std::string::npos) << out;
     }

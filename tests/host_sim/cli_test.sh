@@ -85,6 +85,135 @@ lcm_forms)
     [ "$rc" -eq 2 ] || fail "--lcm=tcp://x exited $rc, want 2"
     grep -q -- "--lcm: 'tcp://x' is not an LCM URL" "$work/err" || fail "bad URL: $(cat "$work/err")"
     ;;
+set_edits)
+    # --set of a nested key, of a list element and of a whole list is the same
+    # run as the same edit in the file; each run differs from the unedited one.
+    sim "$ea" --ideal --duration 2 --quiet --out "$work/plain"
+    [ "$rc" -eq 0 ] || fail "plain run exited $rc: $(cat "$work/err")"
+    sed 's/k0: 90.0/k0: 50/' "$ea" >"$work/k0.yaml"
+    sed 's/Lh: 0.032/Lh: 0.02/' "$ea" >"$work/lh.yaml"
+    sed 's/beta: \[0.0, 0.0, 0.0\]/beta: [0.1, 0.0, -0.1]/' "$ea" >"$work/beta.yaml"
+    for edit in "k0 controller.outer_loop.k0=50" "lh vehicle.trailers[2].Lh=0.02" "beta initial.beta=[0.1, 0.0, -0.1]"; do
+        name=${edit%% *} setting=${edit#* }
+        ! cmp -s "$ea" "$work/$name.yaml" || fail "$name: sed made no edit"
+        sim "$work/$name.yaml" --ideal --duration 2 --quiet --out "$work/file_$name"
+        [ "$rc" -eq 0 ] || fail "$name.yaml exited $rc: $(cat "$work/err")"
+        sim "$ea" --ideal --duration 2 --quiet --out "$work/set_$name" --set "$setting"
+        [ "$rc" -eq 0 ] || fail "--set $setting exited $rc: $(cat "$work/err")"
+        cmp -s "$work/file_$name/trace.csv" "$work/set_$name/trace.csv" ||
+            fail "--set $setting: the trace differs from the edited file's"
+        ! cmp -s "$work/plain/trace.csv" "$work/set_$name/trace.csv" || fail "--set $setting changed nothing"
+    done
+    # Realistic: a sensor setting, and faults=[] (the file has none: a new key).
+    sed 's/camera: {rate_hz: 25.0,/camera: {rate_hz: 20,/' "$ea" >"$work/cam.yaml"
+    sim "$work/cam.yaml" --duration 2 --quiet --out "$work/file_cam"
+    [ "$rc" -eq 0 ] || fail "cam.yaml exited $rc: $(cat "$work/err")"
+    sim "$ea" --duration 2 --quiet --out "$work/set_cam" --set sensors.camera.rate_hz=20 --set 'faults=[]'
+    [ "$rc" -eq 0 ] || fail "--set sensors.camera.rate_hz=20 exited $rc: $(cat "$work/err")"
+    cmp -s "$work/file_cam/trace.csv" "$work/set_cam/trace.csv" || fail "--set of the camera rate differs from the file's"
+    # A later --set of the same key wins.
+    sim "$ea" --ideal --duration 2 --quiet --out "$work/twice" --set controller.outer_loop.k0=70 \
+        --set controller.outer_loop.k0=50
+    cmp -s "$work/file_k0/trace.csv" "$work/twice/trace.csv" || fail "the last of two --set did not win"
+    ;;
+set_refused)
+    # Each refused with exit status 2 and a message naming the --set and the key.
+    check_refused() {
+        want=$1; shift
+        sim "$ea" --ideal --duration 1 --quiet "$@"
+        [ "$rc" -eq 2 ] || fail "$* exited $rc, want 2: $(cat "$work/err")"
+        case "$(cat "$work/err")" in
+        "nsnt-sim: $want"*) ;;
+        *) fail "$*: got '$(cat "$work/err")', want it to open with 'nsnt-sim: $want'" ;;
+        esac
+    }
+    check_refused "--set controller.outer_loop.k9=1: controller.outer_loop.k9: unknown key for law samson (allowed: " \
+        --set controller.outer_loop.k9=1
+    check_refused "--set vehicle.colour.red=1: vehicle.colour: unknown key (allowed: trailers, tractor)" \
+        --set vehicle.colour.red=1
+    check_refused "--set vehicle.trailers[3].Lh=0.02: vehicle.trailers[3].Lh: index 3 out of range: vehicle.trailers has 3 entries (0..2)" \
+        --set 'vehicle.trailers[3].Lh=0.02'
+    check_refused "--set controller.outer_loop.k0=fast: controller.outer_loop.k0: expected a number, got 'fast'" \
+        --set controller.outer_loop.k0=fast
+    check_refused "--set vehicle.trailers.L=1: vehicle.trailers.L: vehicle.trailers is a list, not a map with key 'L'" \
+        --set vehicle.trailers.L=1
+    check_refused "--set duration[0]=1: duration[0]: duration is '120.0', not a list" --set 'duration[0]=1'
+    check_refused "--set needs KEY=VALUE, got 'duration'" --set duration
+    check_refused "--set vehicle..L=1: an empty key name in 'vehicle..L'" --set vehicle..L=1
+    check_refused "--set vehicle.trailers[x].L=1: a list index must be [N] with N a whole number from 0, in 'vehicle.trailers[x].L'" \
+        --set 'vehicle.trailers[x].L=1'
+    check_refused "--set needs a value (KEY=VALUE)" --set
+    # A new key whose value the parser refuses; a value that is not YAML.
+    sim "$ea" --ideal --quiet --set 'initial.beta=[0.1]'
+    [ "$rc" -eq 2 ] || fail "initial.beta=[0.1] exited $rc"
+    grep -qF -- "--set initial.beta=[0.1]: initial.beta: has 1 entries" "$work/err" || fail "beta: $(cat "$work/err")"
+    sim "$ea" --ideal --quiet --set 'name=[a'
+    [ "$rc" -eq 2 ] || fail "name=[a exited $rc"
+    grep -qF -- "--set name=[a: name: the value is not valid YAML" "$work/err" || fail "bad YAML: $(cat "$work/err")"
+    # A problem the file has stays at its line even with a --set elsewhere.
+    sed 's/xi: 1.0/xi: -1/' "$ea" >"$work/xi.yaml"
+    sim "$work/xi.yaml" --ideal --quiet --set controller.outer_loop.k0=50
+    [ "$rc" -eq 2 ] || fail "xi.yaml exited $rc"
+    grep -qF -- "$work/xi.yaml:17: controller.outer_loop.xi:" "$work/err" || fail "xi: $(cat "$work/err")"
+    ;;
+stdin)
+    # "-" reads the scenario from stdin: the same run as from the file.
+    sim "$ea" --ideal --duration 2 --quiet --out "$work/file"
+    "$NSNT_SIM" - --ideal --duration 2 --quiet --out "$work/stdin" <"$ea" >"$work/out" 2>"$work/err"
+    [ "$?" -eq 0 ] || fail "- exited: $(cat "$work/err")"
+    cmp -s "$work/file/trace.csv" "$work/stdin/trace.csv" || fail "the trace from stdin differs"
+    grep -qF '"file": "<stdin>"' "$work/stdin/summary.json" || fail "summary.json does not name <stdin>"
+    echo "name: [" | "$NSNT_SIM" - --quiet >"$work/out" 2>"$work/err"
+    [ "$?" -eq 2 ] || fail "bad YAML on stdin did not exit 2"
+    grep -qF "<stdin>:2: YAML syntax error" "$work/err" || fail "bad stdin: $(cat "$work/err")"
+    ;;
+provenance)
+    # DIR/scenario.yaml and the seed and mode in summary.json reproduce the run.
+    for mode in "" --ideal; do
+        sim "$ea" $mode --duration 3 --seed 5 --quiet --out "$work/first$mode" --set 'vehicle.trailers[0].L=0.25'
+        [ "$rc" -eq 0 ] || fail "first run $mode exited $rc: $(cat "$work/err")"
+        [ -s "$work/first$mode/scenario.yaml" ] || fail "no scenario.yaml"
+        sim "$work/first$mode/scenario.yaml" $mode --duration 3 --seed 5 --quiet --out "$work/again$mode"
+        [ "$rc" -eq 0 ] || fail "rerun $mode exited $rc: $(cat "$work/err")"
+        cmp -s "$work/first$mode/trace.csv" "$work/again$mode/trace.csv" || fail "rerun $mode: the trace differs"
+        cmp -s "$work/first$mode/scenario.yaml" "$work/again$mode/scenario.yaml" || fail "rerun $mode: scenario.yaml differs"
+    done
+    grep -q "L: 0.25" "$work/first/scenario.yaml" || fail "scenario.yaml lacks the --set value"
+    [ -n "$NSNT_PYTHON3" ] || { echo "SKIPPED: no python3, summary.json not parsed"; exit 77; }
+    "$NSNT_PYTHON3" - "$work/first" "$work/again" <<'PY' || fail "summary.json"
+import hashlib, json, sys
+first, again = (json.load(open(d + "/summary.json")) for d in sys.argv[1:3])
+sha = hashlib.sha256(open(sys.argv[1] + "/scenario.yaml", "rb").read()).hexdigest()
+assert first["scenario"]["sha256"] == sha, (first["scenario"], sha)
+assert first["scenario"]["resolved"] == "scenario.yaml", first["scenario"]
+assert again["scenario"]["sha256"] == sha, again["scenario"]
+assert first["seed"] == 5 and first["sensors"]["seed"] == 1, (first["seed"], first["sensors"]["seed"])
+assert first["initial"] == {"beta_rad": [0.0, 0.0, 0.0],
+                            "pose_offset": {"theta_rad": 0.1, "x_m": 0.05, "y_m": -0.05}}, first["initial"]
+r = first["reference"]
+assert r["kind"] == "lissajous" and r["direction"] == "backward" and r["lissajous"]["ax_m"] == 0.4, r
+c = first["sensors"]["camera"]
+assert c["rate_hz"] == 25.0 and c["jitter_distribution"] == "uniform" and c["outlier_probability"] == 0.002, c
+assert first["sensors"]["joint_bits"] == 14 and first["sensors"]["wheel_counts_per_rev"] == 94000, first["sensors"]
+assert first["vehicle"]["trailers"][0]["L"] == 0.25, first["vehicle"]
+PY
+    ;;
+scenario_hash)
+    # The hash follows the content: an override changes it, comments and layout do not.
+    hash_of() { sed -n 's/.*"sha256": "\([0-9a-f]*\)".*/\1/p' "$1/summary.json"; }
+    { echo "# a comment the hash ignores"; echo; sed 's/outer_loop: {law: samson, k0: 90.0, xi: 1.0}/outer_loop:\n    law: samson   # the law\n    k0: 90.0\n    xi: 1.0/' "$ea"; echo; } >"$work/reformatted.yaml"
+    ! cmp -s "$ea" "$work/reformatted.yaml" || fail "the reformatted copy is the same file"
+    for run in "plain $ea" "reformatted $work/reformatted.yaml"; do
+        sim "${run#* }" --ideal --duration 0.1 --quiet --no-trace --out "$work/${run%% *}"
+        [ "$rc" -eq 0 ] || fail "${run%% *} exited $rc: $(cat "$work/err")"
+    done
+    sim "$ea" --ideal --duration 0.1 --quiet --no-trace --out "$work/set" --set controller.outer_loop.k0=91
+    [ "$rc" -eq 0 ] || fail "--set run exited $rc: $(cat "$work/err")"
+    plain=$(hash_of "$work/plain") reformatted=$(hash_of "$work/reformatted") set=$(hash_of "$work/set")
+    [ "${#plain}" -eq 64 ] || fail "no SHA-256 in summary.json: '$plain'"
+    [ "$plain" = "$reformatted" ] || fail "formatting changed the hash: $plain, $reformatted"
+    [ "$plain" != "$set" ] || fail "--set did not change the hash"
+    ;;
 bad_scenarios)
     n=0
     for f in "$NSNT_BAD_DIR"/*.yaml; do

@@ -1,0 +1,68 @@
+// overrides.hpp - nsnt-sim's --set KEY=VALUE: edits of the parsed YAML tree of
+// a scenario before the scenario parser reads it, the resolved scenario as
+// YAML text, and its SHA-256. Internal to nsnt_sim.
+#pragma once
+
+#include "nsnt/sim/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace nsnt::sim::detail {
+
+// One --set: the key path as given ("vehicle.trailers[2].Lh"), its value as
+// YAML text, and the whole argument for messages.
+struct Setting {
+    std::string key;
+    std::string value;
+    std::string argument; // "KEY=VALUE" as on the command line
+};
+
+// Returns the setting in argument ("KEY=VALUE"), or sets problem (why not).
+bool parse_setting(const std::string &argument, Setting &setting, std::string &problem);
+
+// The scenario tree after the settings, and which parts of it they supplied.
+struct ResolvedTree {
+    YAML::Node root;
+    // For each setting that applied: the key path of the topmost node it
+    // supplied (the key itself, or the first map it had to create on the way).
+    std::vector<std::string> supplied_paths;
+    std::vector<std::string> supplied_by; // the "--set KEY=VALUE" of each
+};
+
+// Applies settings to root in order (a later one wins). A key in a map may be
+// new (the parser then judges it); a list index must exist; a path through a
+// scalar or a list index into a map is refused. Returns false and sets error
+// (naming the --set and the key) on the first that cannot apply.
+bool apply_settings(const std::vector<Setting> &settings, ResolvedTree &tree, ScenarioError &error);
+
+// Returns error rewritten for a tree with settings: an error at or under a
+// supplied path is reported as "--set KEY=VALUE: key: message" (no file line,
+// the value came from the command line).
+ScenarioError attribute_error(const ScenarioError &error, const ResolvedTree &tree);
+
+// Returns root as block-style YAML (comments and layout of the file dropped,
+// so that two files differing only in formatting give the same text).
+std::string resolved_yaml(const YAML::Node &root);
+
+// Returns the SHA-256 of bytes as 64 lowercase hexadecimal digits (FIPS 180-4).
+std::string sha256_hex(const std::string &bytes);
+
+// Returns true and fills text with the bytes of the scenario file at path
+// (the checks of load_scenario: a regular file of at most kMaxScenarioBytes);
+// else sets error.
+bool read_scenario_text(const std::string &path, std::string &text, ScenarioError &error);
+
+// Returns true and fills text with all of in (at most kMaxScenarioBytes); else sets error for file.
+bool read_stream_text(std::istream &in, const std::string &file, std::string &text, ScenarioError &error);
+
+// Returns the scenario after settings (tree: the resolved tree, for
+// resolved_yaml), or the first problem, reported as parse_scenario does but
+// with errors in what a --set supplied attributed to it.
+ParseResult parse_scenario_with(const std::string &yaml_text, const std::string &file, const ParseOptions &options,
+                                const std::vector<Setting> &settings, ResolvedTree &tree);
+
+} // namespace nsnt::sim::detail
