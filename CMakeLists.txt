@@ -23,6 +23,17 @@ include(NsntSanitize) # sanitizer and fuzzing builds (NSNT_SANITIZE, NSNT_FUZZ)
 include(NsntConfigGen) # firmware configurations generated from scenarios
 include(NsntLcm)   # LCM message types and the venv's liblcm (docs/lcm.md)
 
+# The nsnt Python package (python/, docs/python.md). Off by default under the
+# sanitizers and libFuzzer: an instrumented module does not load into a plain
+# interpreter.
+if(NSNT_SANITIZE OR NSNT_FUZZ)
+  set(NSNT_BUILD_PYTHON_DEFAULT OFF)
+else()
+  set(NSNT_BUILD_PYTHON_DEFAULT ON)
+endif()
+option(NSNT_BUILD_PYTHON "Build the nsnt Python module (needs NSNT_BUILD_HOST_SIM and pybind11)"
+       ${NSNT_BUILD_PYTHON_DEFAULT})
+
 # The configurations generated from scenario files need nsnt-config-gen,
 # which is built with the host simulator (the scenario parser) or given as a
 # program built elsewhere. Without either, the core, the backends and their
@@ -55,6 +66,13 @@ if(NSNT_HAVE_CONFIG_GEN)
 endif()
 if(NSNT_BUILD_HOST_SIM)
   add_subdirectory(host_sim)
+  if(NSNT_BUILD_PYTHON)
+    add_subdirectory(python) # sets NSNT_PYTHON_MODULE_DIR, or NSNT_PYTHON_MODULE_SKIP_REASON
+  else()
+    set(NSNT_PYTHON_MODULE_SKIP_REASON "NSNT_BUILD_PYTHON is OFF in this build")
+  endif()
+else()
+  set(NSNT_PYTHON_MODULE_SKIP_REASON "NSNT_BUILD_HOST_SIM is OFF in this build")
 endif()
 if(NSNT_BUILD_TESTS)
   enable_testing()

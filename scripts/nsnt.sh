@@ -26,7 +26,7 @@ JOBS=${NSNT_JOBS:-$(nproc 2>/dev/null || echo 2)}
 APT_PACKAGES=(cmake ninja-build g++ gcc make pkg-config libeigen3-dev libyaml-cpp-dev
               libgtest-dev libcli11-dev nlohmann-json3-dev python3 python3-venv libglib2.0-0 iproute2
               gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm clang-format
-              clang-16 libclang-rt-16-dev cppcheck)
+              clang-16 libclang-rt-16-dev cppcheck pybind11-dev python3-dev)
 
 say() { printf '\033[1m[nsnt]\033[0m %s\n' "$*"; }
 
@@ -75,11 +75,27 @@ configure() {
     || { cat "$dir/configure.log"; exit 1; }
 }
 
+# Puts the nsnt Python package of the build (python/, docs/python.md) on the
+# venv's path: a .pth file in its site-packages naming $BUILD_DIR/python, so
+# `.venv/bin/python -c "import nsnt"` imports what the build made. Without the
+# package (NSNT_BUILD_PYTHON off, no pybind11) any earlier .pth is removed.
+install_python_package() {
+  local site pth
+  site=$("$VENV/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+  pth=$site/nsnt-build.pth
+  if [ -f "$BUILD_DIR/python/nsnt/__init__.py" ]; then
+    echo "$BUILD_DIR/python" > "$pth"
+  else
+    rm -f "$pth"
+  fi
+}
+
 cmd_build() {
   cmd_setup
   say "building in ${BUILD_DIR#$ROOT/}"
   configure "$BUILD_DIR"
   cmake --build "$BUILD_DIR" -j "$JOBS"
+  install_python_package
 }
 
 cmd_demo() {
