@@ -7,6 +7,7 @@
 #   timing/    instructions per control period under QEMU, within budgets
 #   can/       the CAN message set's codec, cross-checked with cantools (needs the venv)
 #   can_bridge/ the PC side of the CAN link, tools/nsnt_can_bridge.py (needs the venv)
+#   python/    the nsnt Python package against nsnt-sim (needs the venv and the module)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -24,5 +25,6 @@ if(NSNT_BUILD_HOST_SIM)
   add_subdirectory(tools)  # runs nsnt-sim
   add_subdirectory(can)    # after tools/: uses its NSNT_PYTHON
   add_subdirectory(can_bridge)
+  add_subdirectory(python) # the nsnt Python package (python/)
 endif()
 add_subdirectory(lcm)  # registers its tests as skipped, with the reason, without LCM or nsnt-sim

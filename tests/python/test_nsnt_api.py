@@ -1,0 +1,141 @@
+"""The nsnt Python package (python/, docs/python.md) against nsnt-sim.
+
+NSNT_SIM is the nsnt-sim of the same build; the package comes from PYTHONPATH
+(tests/python/CMakeLists.txt points it at the build's module directory).
+"""
+
+import json
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+import nsnt
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+EA = ROOT / "scenarios" / "EA.yaml"
+SIM = os.environ["NSNT_SIM"]
+
+# summary.json keys that time the run on the wall clock, so differ between any two runs.
+WALL_CLOCK_KEYS = ("wall_time_s", "real_time_factor")
+
+
+def run_sim(*args, cwd=ROOT):
+    """Returns nsnt-sim's completed process (stdout and stderr as text)."""
+    return subprocess.run([SIM, *map(str, args)], cwd=cwd, capture_output=True, text=True, timeout=600)
+
+
+def without_wall_clock(summary):
+    return {k: v for k, v in summary.items() if k not in WALL_CLOCK_KEYS}
+
+
+@pytest.mark.parametrize("ideal", [True, False], ids=["ideal", "realistic"])
+def test_run_gives_nsnt_sims_summary_and_trace(tmp_path, ideal):
+    mode = ["--ideal"] if ideal else []
+    done = run_sim(EA, *mode, "--seed", 1, "--out", tmp_path, "--quiet")
+    assert done.returncode == 0, done.stderr
+    # The same path text, so the summary's file name is the same too.
+    result = nsnt.run(pathlib.Path(EA), seed=1, ideal=ideal, trace_csv=True)
+
+    cli_summary = json.loads((tmp_path / "summary.json").read_text())
+    assert set(WALL_CLOCK_KEYS) <= set(result.summary)
+    assert without_wall_clock(result.summary) == without_wall_clock(cli_summary)
+
+    csv_text = (tmp_path / "trace.csv").read_text()
+    assert result.trace_csv == csv_text  # byte for byte
+
+    header = csv_text.split("\n", 1)[0].split(",")
+    assert list(result.trace) == header
+    cells = np.loadtxt(tmp_path / "trace.csv", delimiter=",", skiprows=1, dtype=str)
+    assert cells.shape == (result.summary["periods"], len(header))
+    for j, name in enumerate(header):
+        column = result.trace[name]
+        assert column.shape == (cells.shape[0],), name
+        if np.issubdtype(column.dtype, np.integer):
+            text = [str(v) for v in column]
+        else:
+            assert column.dtype == np.float64, name
+            text = ["%.9g" % v for v in column]
+        mismatch = [k for k in range(len(text)) if text[k] != cells[k, j]]
+        assert not mismatch, f"{name}: period {mismatch[0]}: API {text[mismatch[0]]}, trace.csv {cells[mismatch[0], j]}"
+
+
+def test_run_text_is_run_of_the_same_file():
+    from_file = nsnt.run(str(EA), ideal=True, duration=5.0)
+    from_text = nsnt.run_text(EA.read_text(), name=str(EA), ideal=True, duration=5.0)
+    assert without_wall_clock(from_text.summary) == without_wall_clock(from_file.summary)
+    for name, column in from_file.trace.items():
+        assert np.array_equal(column, from_text.trace[name]), name
+
+
+def test_duration_and_core_reach_the_run(tmp_path):
+    done = run_sim(EA, "--core", "fixed", "--duration", 3, "--seed", 4, "--out", tmp_path, "--quiet")
+    assert done.returncode == 0, done.stderr
+    result = nsnt.run(EA, core="fixed", duration=3, seed=4, trace_csv=True)
+    cli_summary = json.loads((tmp_path / "summary.json").read_text())
+    assert without_wall_clock(result.summary) == without_wall_clock(cli_summary)
+    assert result.trace_csv == (tmp_path / "trace.csv").read_text()
+    # Without trace_csv the text is not made; the columns are.
+    assert nsnt.run(EA, ideal=True, duration=1).trace_csv is None
+
+
+# A scenario file with one fault, and what it breaks.
+BAD_EDITS = {
+    "negative_duration": ("duration: 120.0", "duration: -1.0"),
+    "not_yaml": ("duration: 120.0", "duration: [120.0"),
+    "unknown_key": ("duration: 120.0", "duration: 120.0\ndurations: 3"),
+}
+
+
+@pytest.mark.parametrize("edit", sorted(BAD_EDITS))
+def test_bad_scenario_raises_nsnt_sims_message(tmp_path, edit):
+    old, new = BAD_EDITS[edit]
+    text = EA.read_text()
+    assert old in text
+    bad = tmp_path / f"{edit}.yaml"
+    bad.write_text(text.replace(old, new, 1))
+    done = run_sim(bad, "--quiet")
+    assert done.returncode == 2
+    with pytest.raises(nsnt.ScenarioError) as raised:
+        nsnt.run(bad)
+    assert isinstance(raised.value, ValueError)
+    assert done.stderr == f"nsnt-sim: {raised.value}\n"
+    with pytest.raises(nsnt.ScenarioError) as from_text:
+        nsnt.run_text(bad.read_text(), name=str(bad))
+    assert str(from_text.value) == str(raised.value)
+
+
+def test_missing_file_raises_nsnt_sims_message(tmp_path):
+    missing = tmp_path / "no_such.yaml"
+    done = run_sim(missing)
+    assert done.returncode == 2
+    with pytest.raises(nsnt.ScenarioError) as raised:
+        nsnt.run(missing)
+    assert done.stderr == f"nsnt-sim: {raised.value}\n"
+
+
+@pytest.mark.parametrize("options, culprit", [
+    ({"core": "double"}, "core"),
+    ({"seed": -1}, "seed"),
+    ({"seed": 2 ** 60}, "seed"),
+    ({"duration": 0.0}, "duration"),
+    ({"duration": float("nan")}, "duration"),
+])
+def test_bad_option_raises_naming_it(options, culprit):
+    with pytest.raises(nsnt.ScenarioError, match=f"^{culprit}: "):
+        nsnt.run(EA, **options)
+
+
+@pytest.mark.parametrize("options", [{"seed": 1.5}, {"seed": True}, {"duration": "3"}, {"core": 1}])
+def test_option_of_the_wrong_type_raises_type_error(options):
+    with pytest.raises(TypeError):
+        nsnt.run(EA, **options)
+
+
+def test_overrides_are_refused_until_the_override_function_is_there():
+    with pytest.raises(NotImplementedError, match="--set"):
+        nsnt.run(EA, overrides={"controller.outer_loop.k0": 50})
+    # An empty dict is no override.
+    assert nsnt.run(EA, overrides={}, ideal=True, duration=0.5).summary["periods"] == 50
