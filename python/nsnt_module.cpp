@@ -44,7 +44,8 @@ public:
 class ColumnCollector final : public PeriodObserver {
 public:
     ColumnCollector(std::size_t n_trailers, bool realistic, long periods)
-        : n_trailers_(n_trailers), realistic_(realistic) {
+        : n_trailers_(n_trailers), realistic_(realistic)
+    {
         for (const RecordField &field : kRecordFields) {
             if (!is_trace_column(field, realistic)) {
                 continue;
@@ -76,14 +77,16 @@ private:
 
 // One statement per line of NSNT_PERIOD_RECORD, in trace_header's column
 // order (as trace_writer.cpp writes a row). Integers up to 2^53 are exact in a double.
-#define NSNT_PY_real(value) columns_[c++].push_back(static_cast<double>(value));
+#define NSNT_PY_real(value)    columns_[c++].push_back(static_cast<double>(value));
 #define NSNT_PY_integer(value) columns_[c++].push_back(static_cast<double>(value));
 #define NSNT_PY_real_per_trailer(value)                                                                                \
     for (std::size_t i = 0; i < n_trailers_; ++i) {                                                                    \
         NSNT_PY_real(value)                                                                                            \
     }
 #define NSNT_PY_both(write)                                                                                            \
-    { write }
+    {                                                                                                                  \
+        write                                                                                                          \
+    }
 #define NSNT_PY_realistic(write)                                                                                       \
     if (realistic_) {                                                                                                  \
         write                                                                                                          \
@@ -92,7 +95,8 @@ private:
 #define NSNT_PY_FIELD(column, kind, mode, unit, meaning, value, lcm_type, lcm_field)                                   \
     NSNT_PY_##mode(NSNT_PY_##kind(value))
 
-void ColumnCollector::on_period(const PeriodSample &s) {
+void ColumnCollector::on_period(const PeriodSample &s)
+{
     if (s.n_trailers != n_trailers_) {
         return; // the runner gives every period the scenario's width
     }
@@ -112,7 +116,8 @@ void ColumnCollector::on_period(const PeriodSample &s) {
 class BothObservers final : public PeriodObserver {
 public:
     BothObservers(PeriodObserver *first, PeriodObserver *second) : first_(first), second_(second) {}
-    void on_period(const PeriodSample &s) override {
+    void on_period(const PeriodSample &s) override
+    {
         if (first_ != nullptr) {
             first_->on_period(s);
         }
@@ -129,7 +134,8 @@ private:
 // A directory of its own under the system's temporary directory, removed with its contents at the end of scope.
 class TemporaryDirectory {
 public:
-    TemporaryDirectory() {
+    TemporaryDirectory()
+    {
         std::string pattern = (std::filesystem::temp_directory_path() / "nsnt-py-XXXXXX").string();
         if (mkdtemp(pattern.data()) == nullptr) {
             throw std::runtime_error("cannot create a temporary directory for trace.csv under " +
@@ -139,7 +145,8 @@ public:
     }
     TemporaryDirectory(const TemporaryDirectory &) = delete;
     TemporaryDirectory &operator=(const TemporaryDirectory &) = delete;
-    ~TemporaryDirectory() {
+    ~TemporaryDirectory()
+    {
         std::error_code ec;
         std::filesystem::remove_all(path_, ec);
     }
@@ -150,7 +157,8 @@ private:
 };
 
 // Returns the whole file at path (it was just written by this process).
-std::string read_text(const std::string &path) {
+std::string read_text(const std::string &path)
+{
     std::ifstream in(path, std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();
@@ -163,9 +171,9 @@ std::string read_text(const std::string &path) {
 // The options of one run, as nsnt-sim's command line spells them (text, so
 // that the same parsers check them).
 struct RunRequest {
-    std::string scenario;      // a path, or YAML text when from_text
-    bool from_text = false;    // scenario is YAML text named text_name
-    std::string text_name;     // the file name messages give YAML text
+    std::string scenario;                // a path, or YAML text when from_text
+    bool from_text = false;              // scenario is YAML text named text_name
+    std::string text_name;               // the file name messages give YAML text
     std::optional<std::string> seed;     // --seed N
     std::optional<std::string> duration; // --duration S
     bool ideal = false;                  // --ideal
@@ -175,7 +183,8 @@ struct RunRequest {
 
 // Returns what the Python layer turns into nsnt.Result: summary.json's text,
 // the trace columns, trace.csv's text (or None) and the scenario's warnings.
-py::dict run_request(const RunRequest &request) {
+py::dict run_request(const RunRequest &request)
+{
     ParseOptions parse_options;
     if (request.duration) {
         std::string problem;
@@ -239,7 +248,7 @@ py::dict run_request(const RunRequest &request) {
     std::string header = trace_header(scenario.vehicle.size(), !request.ideal);
     py::list names;
     std::size_t start = 0;
-    for (std::size_t comma = header.find(','); ; comma = header.find(',', start)) {
+    for (std::size_t comma = header.find(',');; comma = header.find(',', start)) {
         names.append(header.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
         if (comma == std::string::npos) {
             break;
@@ -288,16 +297,16 @@ py::dict run_request(const RunRequest &request) {
 
 } // namespace nsnt::sim
 
-PYBIND11_MODULE(_nsnt, m) {
+PYBIND11_MODULE(_nsnt, m)
+{
     using nsnt::sim::RunRequest;
     m.doc() = "nsnt's SIL in-process (use the nsnt package, not this module)";
     py::register_exception<nsnt::sim::BadInput>(m, "ScenarioError", PyExc_ValueError);
     m.attr("version") = nsnt::sim::sim_version();
     m.def(
         "run",
-        [](const std::string &scenario, bool from_text, const std::string &text_name,
-           std::optional<std::string> seed, std::optional<std::string> duration, bool ideal,
-           const std::string &core, bool trace_csv) {
+        [](const std::string &scenario, bool from_text, const std::string &text_name, std::optional<std::string> seed,
+           std::optional<std::string> duration, bool ideal, const std::string &core, bool trace_csv) {
             RunRequest request;
             request.scenario = scenario;
             request.from_text = from_text;
