@@ -2,6 +2,7 @@
 // one SIL run in-process, through the same parser, runner and summary.json
 // writer as nsnt-sim (host_sim/src/cli.cpp), so its numbers are nsnt-sim's.
 #include "numbers.hpp"
+#include "overrides.hpp"
 
 #include "nsnt/sim/io/summary.hpp"
 #include "nsnt/sim/io/trace_writer.hpp"
@@ -179,6 +180,7 @@ struct RunRequest {
     bool ideal = false;                  // --ideal
     std::string core = "float";          // --core
     bool trace_csv = false;              // also return trace.csv's text
+    std::vector<std::string> settings;   // --set KEY=VALUE, in order
 };
 
 // Returns what the Python layer turns into nsnt.Result: summary.json's text,
@@ -211,11 +213,29 @@ py::dict run_request(const RunRequest &request)
     }
     options.mode = request.ideal ? Mode::ideal : Mode::realistic;
 
-    const ParseResult parsed = request.from_text ? parse_scenario(request.scenario, request.text_name, parse_options)
-                                                 : load_scenario(request.scenario, parse_options);
+    // As nsnt-sim (cli.cpp): the settings, the text, then the parse of the text with them.
+    std::vector<detail::Setting> settings;
+    for (const std::string &argument : request.settings) {
+        detail::Setting setting;
+        std::string problem;
+        if (!detail::parse_setting(argument, setting, problem)) {
+            throw BadInput(problem);
+        }
+        settings.push_back(setting);
+    }
+    const std::string file = request.from_text ? request.text_name : request.scenario;
+    std::string text = request.from_text ? request.scenario : std::string();
+    ScenarioError read_error;
+    if (!request.from_text && !detail::read_scenario_text(file, text, read_error)) {
+        throw BadInput(read_error.str());
+    }
+    detail::ResolvedTree tree;
+    const ParseResult parsed = detail::parse_scenario_with(text, file, parse_options, settings, tree);
     if (!parsed.ok()) {
         throw BadInput(parsed.error.str());
     }
+    const std::string resolved = detail::resolved_yaml(tree.root);
+    const Provenance provenance{detail::kResolvedName, detail::sha256_hex(resolved)};
     const Scenario &scenario = *parsed.scenario;
 
     ColumnCollector columns(scenario.vehicle.size(), !request.ideal, period_count(scenario));
@@ -244,7 +264,8 @@ py::dict run_request(const RunRequest &request)
     }
 
     py::dict out;
-    out["summary_json"] = summary_json(scenario, result);
+    out["summary_json"] = summary_json(scenario, result, &provenance);
+    out["scenario_yaml"] = resolved;
     std::string header = trace_header(scenario.vehicle.size(), !request.ideal);
     py::list names;
     std::size_t start = 0;
@@ -306,7 +327,8 @@ PYBIND11_MODULE(_nsnt, m)
     m.def(
         "run",
         [](const std::string &scenario, bool from_text, const std::string &text_name, std::optional<std::string> seed,
-           std::optional<std::string> duration, bool ideal, const std::string &core, bool trace_csv) {
+           std::optional<std::string> duration, bool ideal, const std::string &core, bool trace_csv,
+           std::vector<std::string> settings) {
             RunRequest request;
             request.scenario = scenario;
             request.from_text = from_text;
@@ -316,10 +338,11 @@ PYBIND11_MODULE(_nsnt, m)
             request.ideal = ideal;
             request.core = core;
             request.trace_csv = trace_csv;
+            request.settings = std::move(settings);
             return nsnt::sim::run_request(request);
         },
         py::arg("scenario"), py::arg("from_text"), py::arg("text_name"), py::arg("seed"), py::arg("duration"),
-        py::arg("ideal"), py::arg("core"), py::arg("trace_csv"),
+        py::arg("ideal"), py::arg("core"), py::arg("trace_csv"), py::arg("settings"),
         "One SIL run; returns summary.json's text, the trace columns and arrays, trace.csv's text or None, "
         "the warnings. Raises ScenarioError on input nsnt-sim refuses.");
 }

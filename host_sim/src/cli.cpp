@@ -161,9 +161,6 @@ void add_options(CLI::App &app, Args &args) {
     app.footer(kExitStatus);
 }
 
-// The resolved scenario's file in --out DIR.
-constexpr const char *kResolvedName = "scenario.yaml";
-
 // Returns true after writing text to path; else sets error.
 bool write_text_file(const std::string &path, const std::string &text, std::string &error) {
     std::ofstream file(path, std::ios::out | std::ios::trunc | std::ios::binary);
@@ -282,7 +279,7 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
     }
     const Scenario &scenario = *parsed.scenario;
     const std::string resolved = detail::resolved_yaml(tree.root);
-    const Provenance provenance{kResolvedName, detail::sha256_hex(resolved)};
+    const Provenance provenance{detail::kResolvedName, detail::sha256_hex(resolved)};
     if (!args.quiet) {
         for (const std::string &w : scenario.warnings) {
             err << "nsnt-sim: warning: " << scenario.file << ": " << w << "\n";
@@ -302,7 +299,7 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
         trace_path = args.out_dir + "/trace.csv";
         summary_path = args.out_dir + "/summary.json";
         std::string error;
-        if (!write_text_file(args.out_dir + "/" + kResolvedName, resolved, error)) {
+        if (!write_text_file(args.out_dir + "/" + detail::kResolvedName, resolved, error)) {
             err << "nsnt-sim: " << error << "\n";
             return kExitIoError;
         }

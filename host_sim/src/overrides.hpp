@@ -13,6 +13,9 @@
 
 namespace nsnt::sim::detail {
 
+// The resolved scenario's file in nsnt-sim's --out DIR (summary.json's scenario.resolved).
+inline constexpr const char *kResolvedName = "scenario.yaml";
+
 // One --set: the key path as given ("vehicle.trailers[2].Lh"), its value as
 // YAML text, and the whole argument for messages.
 struct Setting {

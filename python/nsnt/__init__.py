@@ -36,6 +36,7 @@ class Result:
     trace: Dict[str, np.ndarray]  # trace.csv's columns, by name, in the file's order
     trace_csv: Optional[str] = None  # trace.csv's text, when asked for (trace_csv=True)
     warnings: List[str] = field(default_factory=list)  # the scenario's warnings, as nsnt-sim prints them
+    scenario_yaml: str = ""  # the resolved scenario, overrides applied (nsnt-sim --out's scenario.yaml)
 
 
 def _whole_text(name, value):
@@ -52,22 +53,52 @@ def _real_text(name, value):
     return repr(float(value))
 
 
+def _yaml_text(value):
+    """Returns value as the YAML text of a --set VALUE: str as given (YAML), bool as true/false,
+    numbers exactly (repr), None as null, lists and dicts as JSON (YAML's flow style)."""
+    if isinstance(value, str):
+        return value
+    if value is None:
+        return "null"
+    if isinstance(value, (bool, np.bool_)):
+        return "true" if value else "false"
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, (float, np.floating)):
+        return repr(float(value))
+    if isinstance(value, (list, tuple, dict)):
+        return json.dumps(value, default=lambda v: v.item() if isinstance(v, np.generic) else v)
+    raise TypeError(f"an override's value must be a str, number, bool, None, list or dict, "
+                    f"not {type(value).__name__}")
+
+
+def _settings(overrides):
+    """Returns overrides as nsnt-sim's --set arguments, KEY=VALUE, in the mapping's order."""
+    if overrides is None:
+        return []
+    if not isinstance(overrides, Mapping):
+        raise TypeError(f"overrides must be a mapping of key to value, not {type(overrides).__name__}")
+    settings = []
+    for key, value in overrides.items():
+        if not isinstance(key, str):
+            raise TypeError(f"an override's key must be a str, not {type(key).__name__}: {key!r}")
+        settings.append(f"{key}={_yaml_text(value)}")
+    return settings
+
+
 def _run(scenario, from_text, text_name, overrides, seed, ideal, core, duration, trace_csv):
-    if overrides:
-        raise NotImplementedError(
-            "overrides need the scenario override function of nsnt-sim --set KEY=VALUE, "
-            "which this build does not have yet")
+    settings = _settings(overrides)
     if not isinstance(core, str):
         raise TypeError(f"core must be 'float' or 'fixed', not {type(core).__name__}")
     raw = _nsnt.run(scenario, from_text, text_name,
                     None if seed is None else _whole_text("seed", seed),
                     None if duration is None else _real_text("duration", duration),
-                    bool(ideal), core, bool(trace_csv))
+                    bool(ideal), core, bool(trace_csv), settings)
     # Native-endian bytes of each column (see nsnt_module.cpp); a writable copy.
     trace = {name: np.frombuffer(data, dtype=np.int64 if integer else np.float64).copy()
              for name, data, integer in zip(raw["columns"], raw["arrays"], raw["integer"])}
     return Result(summary=json.loads(raw["summary_json"]), trace=trace,
-                  trace_csv=raw["trace_csv"], warnings=list(raw["warnings"]))
+                  trace_csv=raw["trace_csv"], warnings=list(raw["warnings"]), scenario_yaml=raw["scenario_yaml"])
 
 
 def run(scenario: Union[str, os.PathLike], overrides: Optional[Mapping[str, object]] = None,
@@ -75,7 +106,9 @@ def run(scenario: Union[str, os.PathLike], overrides: Optional[Mapping[str, obje
         duration: Optional[float] = None, trace_csv: bool = False) -> Result:
     """Runs the scenario file at path scenario and returns its Result.
 
-    seed replaces sensors.seed (nsnt-sim --seed; None: the file's), ideal
+    overrides maps a key path ("vehicle.trailers[2].Lh") to its new value,
+    applied and checked as nsnt-sim --set KEY=VALUE (a str value is YAML
+    text). seed replaces sensors.seed (nsnt-sim --seed; None: the file's), ideal
     selects the ideal mode (--ideal; default realistic), core is "float" or
     "fixed" (--core), duration replaces the file's duration in s
     (--duration), trace_csv=True also returns trace.csv's text. Raises

@@ -1,7 +1,7 @@
 # python.api: the nsnt Python package (python/, docs/python.md) against
 # nsnt-sim: summary and trace of EA (ideal and realistic, seed 1) value for
-# value and trace.csv byte for byte, the options, and nsnt-sim's messages for
-# bad input (test_nsnt_api.py). Run with the project venv's python and the
+# value and trace.csv byte for byte, the options and overrides (against --set),
+# and nsnt-sim's messages for bad input (test_nsnt_api.py). Run with the project venv's python and the
 # build's package on PYTHONPATH; skipped, with the reason, without either.
 if(NOT EXISTS "${NSNT_PYTHON}")
   set(skip_reason "project venv not found at ${NSNT_PYTHON}; run scripts/nsnt.sh setup")

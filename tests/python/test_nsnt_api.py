@@ -134,8 +134,40 @@ def test_option_of_the_wrong_type_raises_type_error(options):
         nsnt.run(EA, **options)
 
 
-def test_overrides_are_refused_until_the_override_function_is_there():
-    with pytest.raises(NotImplementedError, match="--set"):
-        nsnt.run(EA, overrides={"controller.outer_loop.k0": 50})
-    # An empty dict is no override.
-    assert nsnt.run(EA, overrides={}, ideal=True, duration=0.5).summary["periods"] == 50
+@pytest.mark.parametrize("overrides, arguments", [
+    ({"controller.outer_loop.k0": 50}, ["controller.outer_loop.k0=50"]),
+    ({"vehicle.trailers[2].Lh": 0.02, "sensors.camera.rate_hz": 20},
+     ["vehicle.trailers[2].Lh=0.02", "sensors.camera.rate_hz=20"]),
+])
+def test_overrides_are_nsnt_sims_set(tmp_path, overrides, arguments):
+    sets = [w for a in arguments for w in ("--set", a)]
+    done = run_sim(EA, *sets, "--duration", 4, "--out", tmp_path, "--quiet")
+    assert done.returncode == 0, done.stderr
+    result = nsnt.run(EA, overrides=overrides, duration=4, trace_csv=True)
+    cli_summary = json.loads((tmp_path / "summary.json").read_text())
+    assert without_wall_clock(result.summary) == without_wall_clock(cli_summary)
+    assert result.trace_csv == (tmp_path / "trace.csv").read_text()
+    assert result.scenario_yaml == (tmp_path / "scenario.yaml").read_text()
+    # The override moved the run: not the summary of the file as it is.
+    plain = nsnt.run(EA, duration=4)
+    assert plain.summary["scenario"]["sha256"] != result.summary["scenario"]["sha256"]
+
+
+@pytest.mark.parametrize("key, value, text", [
+    ("controller.outer_loop.k0", -5, "-5"),
+    ("vehicle.trailers[7].Lh", 0.02, "0.02"),
+    ("controller.outer_loop.k0", "[1, 2", "[1, 2"),
+])
+def test_bad_override_raises_nsnt_sims_message(key, value, text):
+    done = run_sim(EA, "--set", f"{key}={text}", "--quiet")
+    assert done.returncode == 2
+    with pytest.raises(nsnt.ScenarioError) as raised:
+        nsnt.run(EA, overrides={key: value})
+    assert done.stderr == f"nsnt-sim: {raised.value}\n"
+
+
+def test_override_of_the_wrong_type_raises_type_error():
+    with pytest.raises(TypeError):
+        nsnt.run(EA, overrides={"controller.outer_loop.k0": object()})
+    with pytest.raises(TypeError):
+        nsnt.run(EA, overrides=[("controller.outer_loop.k0", 5)])
