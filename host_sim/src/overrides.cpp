@@ -85,8 +85,8 @@ bool apply_one(const Setting &s, YAML::Node &root, std::string &supplied, Scenar
         if (!step.key.empty()) {
             path += (path.empty() ? "" : ".") + step.key;
             if (!node.IsMap()) {
-                error = setting_error(s, s.key, parent + " is " + describe(node) + ", not a map with key '" +
-                                                    step.key + "'");
+                error = setting_error(s, s.key,
+                                      parent + " is " + describe(node) + ", not a map with key '" + step.key + "'");
                 return false;
             }
             const YAML::Node &view = node; // const access does not add the key

@@ -43,10 +43,10 @@ TEST(Sha256, MatchesTheFipsExamplesAcrossBlockBoundaries) {
 
 TEST(Settings, ReplaceANestedKeyAndAListEntryAsTheFileWould) {
     ResolvedTree tree;
-    const ParseResult r = parse_scenario_with(scenario_text("EA"), "EA.yaml", ParseOptions{},
-                                              settings_of({"controller.outer_loop.k0=50", "vehicle.trailers[2].Lh=0.02",
-                                                           "initial.pose_offset={x: 0.1}"}),
-                                              tree);
+    const ParseResult r = parse_scenario_with(
+        scenario_text("EA"), "EA.yaml", ParseOptions{},
+        settings_of({"controller.outer_loop.k0=50", "vehicle.trailers[2].Lh=0.02", "initial.pose_offset={x: 0.1}"}),
+        tree);
     ASSERT_TRUE(r.ok()) << r.error.str();
     EXPECT_DOUBLE_EQ(r.scenario->outer_loop.samson.k0_pm2, 50.0);
     EXPECT_DOUBLE_EQ(r.scenario->vehicle[2].Lh_m, 0.02);
