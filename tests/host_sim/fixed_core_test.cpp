@@ -10,6 +10,7 @@
 
 #include "nsnt/sim/run/runner.hpp"
 #include "nsnt/sim/scenario.hpp"
+#include "paper_scenario.hpp"
 
 extern "C" {
 #include "nsnt/control_task.h"
@@ -21,12 +22,7 @@ namespace {
 using namespace nsnt::sim;
 
 Scenario load(const std::string &name) {
-    const ParseResult p = load_scenario(std::string(NSNT_SCENARIO_DIR) + "/" + name);
-    if (!p.ok()) {
-        ADD_FAILURE() << p.error.str();
-        return {};
-    }
-    return *p.scenario;
+    return nsnt_test::load_paper_scenario(name);
 }
 
 RunResult run_ideal(const Scenario &s, nsnt_core_t core) {

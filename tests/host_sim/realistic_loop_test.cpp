@@ -13,6 +13,7 @@
 
 #include "nsnt/sim/run/runner.hpp"
 #include "nsnt/sim/scenario.hpp"
+#include "paper_scenario.hpp"
 #include "nsnt/sim/sensors/camera.hpp"
 
 extern "C" {
@@ -25,12 +26,7 @@ namespace {
 using namespace nsnt::sim;
 
 Scenario load(const std::string &name) {
-    const ParseResult p = load_scenario(std::string(NSNT_SCENARIO_DIR) + "/" + name);
-    if (!p.ok()) {
-        ADD_FAILURE() << p.error.str();
-        return {};
-    }
-    return *p.scenario;
+    return nsnt_test::load_paper_scenario(name);
 }
 
 // Returns scenario shortened to duration_s with the steady window from steady_from_s.
