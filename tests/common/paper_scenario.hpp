@@ -12,7 +12,8 @@
 
 namespace nsnt_test {
 
-inline nsnt::sim::Scenario load_paper_scenario(const std::string &name) {
+inline nsnt::sim::Scenario load_paper_scenario(const std::string &name)
+{
     const nsnt::sim::ParseResult p = nsnt::sim::load_scenario(std::string(NSNT_SCENARIO_DIR) + "/" + name);
     if (!p.ok()) {
         ADD_FAILURE() << p.error.str();
