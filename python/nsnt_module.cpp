@@ -195,15 +195,15 @@ py::dict run_request(const RunRequest &request)
             throw BadInput("duration: " + problem);
         }
     }
-    RunOptions options;
     if (request.seed) {
         std::string problem;
         const std::optional<long> seed = detail::parse_whole(*request.seed, 0, detail::kSeedMax, problem);
         if (!seed) {
             throw BadInput("seed: " + problem);
         }
-        options.seed = static_cast<std::uint64_t>(*seed);
+        parse_options.seed_override = static_cast<std::uint64_t>(*seed);
     }
+    RunOptions options;
     if (request.core == "float") {
         options.core = NSNT_CORE_FLOAT;
     } else if (request.core == "fixed") {

@@ -271,6 +271,7 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
     }
     ParseOptions parse_options;
     parse_options.duration_override_s = args.duration_s;
+    parse_options.seed_override = args.seed;
     detail::ResolvedTree tree;
     const ParseResult parsed = detail::parse_scenario_with(text, file, parse_options, settings, tree);
     if (!parsed.ok()) {
@@ -332,7 +333,6 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
     options.observer = args.out_dir.empty() || args.no_trace ? nullptr : &trace;
     options.mode = args.ideal ? Mode::ideal : Mode::realistic;
     options.core = args.core;
-    options.seed = args.seed;
     SteadyWallClock wall_clock;
     Pacer pacer(wall_clock);
     options.pacer = args.realtime ? &pacer : nullptr;

@@ -525,7 +525,7 @@ void explain_stop(const Scenario &s, RunResult &r) {
 RunResult run_realistic(const Scenario &scenario, const RunOptions &options) {
     RunResult result;
     result.mode = Mode::realistic;
-    const std::uint64_t seed = options.seed ? *options.seed : scenario.realistic.sensors.seed;
+    const std::uint64_t seed = scenario.realistic.sensors.seed;
     const long K = period_count(scenario);
     nsnt_control_task_t task{};
     RealisticLoop loop(scenario, seed, options.can_log);

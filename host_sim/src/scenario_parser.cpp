@@ -559,6 +559,9 @@ Scenario read_scenario(const YAML::Node &root, const std::string &file, const Pa
                 std::string(nsnt_status_str(cfg_check.status)) + " (nsnt_controller_cfg_check)");
     }
     read_realistic_sections(file, top, controller, s);
+    if (options.seed_override) {
+        s.realistic.sensors.seed = *options.seed_override;
+    }
     return s;
 }
 
@@ -660,6 +663,15 @@ ParseResult detail::parse_scenario_with(const std::string &yaml_text, const std:
     result = read_document(tree.root, file, options);
     if (!result.ok()) {
         result.error = attribute_error(result.error, tree);
+        return result;
+    }
+    // The resolved tree holds what the run uses, so that a run can be
+    // repeated from it alone: the command line's duration and seed too.
+    if (options.duration_override_s) {
+        tree.root["duration"] = *options.duration_override_s;
+    }
+    if (options.seed_override) {
+        tree.root["sensors"]["seed"] = *options.seed_override;
     }
     return result;
 }

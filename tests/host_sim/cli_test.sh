@@ -168,12 +168,13 @@ stdin)
     grep -qF "<stdin>:2: YAML syntax error" "$work/err" || fail "bad stdin: $(cat "$work/err")"
     ;;
 provenance)
-    # DIR/scenario.yaml and the seed and mode in summary.json reproduce the run.
+    # DIR/scenario.yaml alone (it holds --duration and --seed too) and the mode
+    # in summary.json reproduce the run.
     for mode in "" --ideal; do
         sim "$ea" $mode --duration 3 --seed 5 --quiet --out "$work/first$mode" --set 'vehicle.trailers[0].L=0.25'
         [ "$rc" -eq 0 ] || fail "first run $mode exited $rc: $(cat "$work/err")"
         [ -s "$work/first$mode/scenario.yaml" ] || fail "no scenario.yaml"
-        sim "$work/first$mode/scenario.yaml" $mode --duration 3 --seed 5 --quiet --out "$work/again$mode"
+        sim "$work/first$mode/scenario.yaml" $mode --quiet --out "$work/again$mode"
         [ "$rc" -eq 0 ] || fail "rerun $mode exited $rc: $(cat "$work/err")"
         cmp -s "$work/first$mode/trace.csv" "$work/again$mode/trace.csv" || fail "rerun $mode: the trace differs"
         cmp -s "$work/first$mode/scenario.yaml" "$work/again$mode/scenario.yaml" || fail "rerun $mode: scenario.yaml differs"
@@ -187,7 +188,8 @@ sha = hashlib.sha256(open(sys.argv[1] + "/scenario.yaml", "rb").read()).hexdiges
 assert first["scenario"]["sha256"] == sha, (first["scenario"], sha)
 assert first["scenario"]["resolved"] == "scenario.yaml", first["scenario"]
 assert again["scenario"]["sha256"] == sha, again["scenario"]
-assert first["seed"] == 5 and first["sensors"]["seed"] == 1, (first["seed"], first["sensors"]["seed"])
+assert first["seed"] == 5 and first["sensors"]["seed"] == 5, (first["seed"], first["sensors"]["seed"])
+assert first["duration_s"] == 3.0 and again["duration_s"] == 3.0, (first["duration_s"], again["duration_s"])
 assert first["initial"] == {"beta_rad": [0.0, 0.0, 0.0],
                             "pose_offset": {"theta_rad": 0.1, "x_m": 0.05, "y_m": -0.05}}, first["initial"]
 r = first["reference"]

@@ -13,6 +13,7 @@ extern "C" {
 }
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -110,6 +111,8 @@ struct ParseResult {
 struct ParseOptions {
     // Replaces the file's duration before any check that depends on it (--duration).
     std::optional<double> duration_override_s;
+    // Replaces sensors.seed, the seed of the sensor noise (--seed).
+    std::optional<std::uint64_t> seed_override;
 };
 
 // Returns the scenario in yaml_text (file names it in messages), or the first error.

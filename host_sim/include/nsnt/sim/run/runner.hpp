@@ -58,8 +58,6 @@ struct RunOptions {
     // The firmware's numeric core (--core): its control task and, in
     // realistic mode, its wheel loops.
     nsnt_core_t core = NSNT_CORE_FLOAT;
-    // Replaces sensors.seed (--seed); realistic mode only.
-    std::optional<std::uint64_t> seed;
     // Paces every control period to the wall clock (--realtime); not owned; may be null.
     Pacer *pacer = nullptr;
     // Also return every period in RunResult::samples (reserved up front).
