@@ -33,6 +33,10 @@ add_library(nsnt_sim STATIC
   src/realistic_runner.cpp
   src/metrics.cpp
   src/pacer.cpp
+  # the task's endpoint: in this process, or on the emulated MCU (docs/pil.md)
+  src/task_endpoint.cpp
+  src/pil_link.cpp
+  ${PROJECT_SOURCE_DIR}/ports/arm_mps2/pil_wire.c
   # io/: command line and outputs
   src/cli.cpp
   src/command_line.cpp
@@ -40,7 +44,8 @@ add_library(nsnt_sim STATIC
   src/trace_writer.cpp
   src/summary.cpp)
 target_include_directories(nsnt_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+                                    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
+                                            ${PROJECT_SOURCE_DIR}/ports/arm_mps2) # pil_wire.h
 target_link_libraries(nsnt_sim PUBLIC nsnt_task nsnt_hal_host nsnt_hal_host_can Eigen3::Eigen
                                PRIVATE yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(nsnt_sim PRIVATE NSNT_SIM_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,7 @@
 #   can/       the CAN message set's codec, cross-checked with cantools (needs the venv)
 #   can_bridge/ the PC side of the CAN link, tools/nsnt_can_bridge.py (needs the venv)
 #   python/    the nsnt Python package against nsnt-sim (needs the venv and the module)
+#   pil/       the control task on the emulated Cortex-M4F in the loop (nsnt-sim --pil m4f)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -26,5 +27,6 @@ if(NSNT_BUILD_HOST_SIM)
   add_subdirectory(can)    # after tools/: uses its NSNT_PYTHON
   add_subdirectory(can_bridge)
   add_subdirectory(python) # the nsnt Python package (python/)
+  add_subdirectory(pil)    # nsnt-sim --pil m4f
 endif()
 add_subdirectory(lcm)  # registers its tests as skipped, with the reason, without LCM or nsnt-sim

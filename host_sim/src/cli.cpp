@@ -40,7 +40,8 @@ constexpr const char *kDescription =
 
 // Last in --help.
 constexpr const char *kExitStatus = "exit status: 0 the run completed (see the verdict), 1 the outputs could not be\n"
-                                    "written, 2 bad arguments or a bad scenario (the message names the culprit).";
+                                    "written or the --pil link failed, 2 bad arguments or a bad scenario (the\n"
+                                    "message names the culprit).";
 
 struct Args {
     std::string scenario;
@@ -57,6 +58,9 @@ struct Args {
     LcmOptions lcm;                     // --lcm, --lcm-log
     std::string can_log;                // --can-log
     std::vector<std::string> settings;  // --set KEY=VALUE, in order
+    std::string pil;                    // --pil TARGET ("" in this process)
+    std::string pil_image;              // --pil-image
+    std::string pil_plugin;             // --pil-plugin
 };
 
 // The name messages and summary.json give a scenario read from stdin ("-").
@@ -155,6 +159,25 @@ void add_options(CLI::App &app, Args &args) {
                                       "KEY a path such as vehicle.trailers[2].Lh (lists from 0); repeatable")
                            ->type_name("KEY=VALUE")
                            ->allow_extra_args(false);
+    app.add_option_function<std::string>(
+           "--pil",
+           [&args](const std::string &text) {
+               if (text != "m4f") {
+                   throw CLI::ValidationError("--pil",
+                                              "must be m4f (the Cortex-M4F of mps2-an386), not \"" + text + "\"");
+               }
+               args.pil = text;
+           },
+           "processor in the loop: the control task runs on the emulated Cortex-M4F\n"
+           "(qemu-system-arm, mps2-an386) in lockstep with the plant; ideal mode only\n"
+           "(docs/pil.md)")
+        ->type_name("m4f");
+    app.add_option("--pil-image", args.pil_image, "with --pil: the image (default: the build's nsnt_pil_m4f.elf)")
+        ->type_name("ELF");
+    app.add_option("--pil-plugin", args.pil_plugin,
+                   "with --pil: QEMU's instruction-count plugin (default: the build's\n"
+                   "libnsnt_insn_count.so); none counts no instructions")
+        ->type_name("SO");
     detail::add_lcm_options(app, args.lcm);
     detail::options_at_most_once(app);
     set->multi_option_policy(CLI::MultiOptionPolicy::TakeAll); // each --set is one more edit
@@ -195,6 +218,43 @@ bool remove_stale_trace(const std::string &trace_path, std::string &error) {
         return false;
     }
     return true;
+}
+
+// Returns the path rel from the folder of the running executable (the build
+// tree's layout: build/host_sim/nsnt-sim), "" when it cannot be told.
+std::string beside_executable(const std::string &rel) {
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return ec ? std::string() : (exe.parent_path() / rel).lexically_normal().string();
+}
+
+// Fills pil from the --pil options of args; returns "" or why they do not go
+// together or what is missing, naming the option.
+std::string pil_options_problem(const Args &args, PilOptions &pil) {
+    if (args.pil.empty()) {
+        if (!args.pil_image.empty() || !args.pil_plugin.empty()) {
+            return std::string(args.pil_image.empty() ? "--pil-plugin" : "--pil-image") + " needs --pil m4f";
+        }
+        return "";
+    }
+    if (!args.ideal) {
+        return "--pil m4f runs ideal mode only: add --ideal (the realistic mode's wheel loops, sensors and "
+               "CAN link are not split from the task yet; docs/pil.md)";
+    }
+    const std::string how = " (ctest --test-dir build -R timing.build_images builds it; docs/pil.md)";
+    pil.image = args.pil_image.empty() ? beside_executable("../timing/cortex-m4f/nsnt_pil_m4f.elf") : args.pil_image;
+    if (!std::filesystem::is_regular_file(pil.image)) {
+        return "--pil m4f: no image " + pil.image + (args.pil_image.empty() ? how : std::string());
+    }
+    if (args.pil_plugin != "none") {
+        pil.plugin =
+            args.pil_plugin.empty() ? beside_executable("../bench/qemu_insn/libnsnt_insn_count.so") : args.pil_plugin;
+        if (!std::filesystem::is_regular_file(pil.plugin)) {
+            return "--pil m4f: no instruction-count plugin " + pil.plugin +
+                   " (cmake --build build --target nsnt_insn_count; or --pil-plugin none)";
+        }
+    }
+    return "";
 }
 
 // How reading the command line went.
@@ -247,6 +307,13 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
     const std::string trace_problem = trace_options_problem(args);
     if (!trace_problem.empty()) {
         err << "nsnt-sim: " << trace_problem << "\n";
+        return kExitBadInput;
+    }
+
+    PilOptions pil;
+    const std::string pil_problem = pil_options_problem(args, pil);
+    if (!pil_problem.empty()) {
+        err << "nsnt-sim: " << pil_problem << "\n";
         return kExitBadInput;
     }
 
@@ -333,6 +400,7 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
     options.mode = args.ideal ? Mode::ideal : Mode::realistic;
     options.core = args.core;
     options.seed = args.seed;
+    options.pil = args.pil.empty() ? nullptr : &pil;
     SteadyWallClock wall_clock;
     Pacer pacer(wall_clock);
     options.pacer = args.realtime ? &pacer : nullptr;
@@ -388,6 +456,10 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
     }
     if (!args.quiet) {
         out << summary_text(scenario, result, args.out_dir, !args.no_trace);
+    }
+    if (!result.pil.error.empty()) {
+        err << "nsnt-sim: " << result.pil.error << "\n";
+        return kExitIoError;
     }
     return kExitOk;
 }

@@ -6,12 +6,12 @@
 
 extern "C" {
 #include "nsnt/control_task.h"
-#include "nsnt/hal_host.h"
 }
 
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,17 +23,19 @@ RunResult detail::run_ideal(const Scenario &scenario, const RunOptions &options)
     const long K = period_count(scenario);
     const nsnt_controller_cfg_t cfg = controller_cfg(scenario);
 
-    nsnt_hal_host_reset();
-    nsnt_control_task_t task{};
-    result.init_check = nsnt_control_task_init(&task, &cfg);
-    if (result.init_check.status != NSNT_OK) {
-        result.stop_reason = std::string("nsnt_control_task_init: ") + nsnt_status_str(result.init_check.status);
+    result.core = options.core;
+    std::unique_ptr<TaskEndpoint> task;
+    TaskSetup setup;
+    try {
+        task = options.pil != nullptr ? make_pil_task(*options.pil, result.pil) : make_in_process_task();
+        setup = task->init(cfg, options.core);
+    } catch (const PilError &e) {
+        result.stop_reason = e.what();
         return result;
     }
-    result.core = options.core;
-    result.init_check = nsnt_control_task_use_core(&task, options.core);
-    if (result.init_check.status != NSNT_OK) {
-        result.stop_reason = std::string("nsnt_control_task_use_core: ") + nsnt_status_str(result.init_check.status);
+    result.init_check = setup.check;
+    if (setup.check.status != NSNT_OK) {
+        result.stop_reason = setup.stage + ": " + nsnt_status_str(setup.check.status);
         return result;
     }
 
@@ -46,8 +48,10 @@ RunResult detail::run_ideal(const Scenario &scenario, const RunOptions &options)
     // Everything the loop touches is sized here, so a period never allocates.
     std::array<float, NSNT_MAX_TRAILERS> beta_f{};
     std::vector<Twist> twists(n + 1, Twist::Zero());
-    float wheel_right_radps = 0.0f;
-    float wheel_left_radps = 0.0f;
+    TaskInputs inputs;
+    inputs.beta_rad = beta_f.data();
+    inputs.n_beta = static_cast<std::uint16_t>(n);
+    TaskOutputs outputs; // the wheel command starts at zero
     PeriodSample s;
     s.n_trailers = n;
 
@@ -60,22 +64,26 @@ RunResult detail::run_ideal(const Scenario &scenario, const RunOptions &options)
 
         // Measurements: the true state (ideal mode). The clock wraps in uint32 like the DSP's.
         const auto t_us = static_cast<std::uint64_t>(std::llround(t_s * 1e6));
-        nsnt_hal_host_set_time_us(static_cast<std::uint32_t>(t_us & 0xFFFFFFFFu));
+        inputs.time_us = static_cast<std::uint32_t>(t_us & 0xFFFFFFFFu);
         const double *beta = plant.beta_rad();
         for (std::size_t i = 0; i < n; ++i) {
             beta_f[i] = static_cast<float>(beta[i]);
         }
-        nsnt_hal_host_set_joint_angles(beta_f.data(), static_cast<uint16_t>(n), 1);
         const Pose q_N = plant.guidance_pose();
-        const nsnt_pose_t q_N_f{static_cast<float>(q_N.theta_rad), static_cast<float>(q_N.x_m),
-                                static_cast<float>(q_N.y_m)};
-        nsnt_hal_host_set_guidance_pose(&q_N_f, 1);
+        inputs.q_N =
+            nsnt_pose_t{static_cast<float>(q_N.theta_rad), static_cast<float>(q_N.x_m), static_cast<float>(q_N.y_m)};
         // Ideal wheel loops: the wheels turn at the last setpoint.
-        nsnt_hal_host_set_wheel_speeds(wheel_right_radps, wheel_left_radps, 1);
+        inputs.wheel_right_radps = outputs.command_right_radps;
+        inputs.wheel_left_radps = outputs.command_left_radps;
 
-        nsnt_control_task_step(&task);
-        nsnt_hal_host_wheel_command(&wheel_right_radps, &wheel_left_radps);
-        const nsnt_telemetry_t &tm = task.telemetry;
+        try {
+            task->step(inputs, outputs);
+        } catch (const PilError &e) {
+            result.completed = false;
+            result.stop_reason = e.what();
+            break;
+        }
+        const nsnt_telemetry_t &tm = outputs.telemetry;
 
         // The applied tractor twist: the wheel setpoints, realised exactly.
         const Twist u0 = fill_common_sample(s, k, t_s, tm, q_N, beta, n, scenario.tractor);
@@ -88,6 +96,7 @@ RunResult detail::run_ideal(const Scenario &scenario, const RunOptions &options)
             break;
         }
     }
+    task.reset(); // a PIL task ends QEMU here and reads its instruction counts into result.pil
     book.finish();
     return result;
 }

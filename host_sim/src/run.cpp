@@ -162,6 +162,12 @@ const char *core_name(nsnt_core_t core) {
 }
 
 RunResult run(const Scenario &scenario, const RunOptions &options) {
+    if (options.pil != nullptr && options.mode == Mode::realistic) {
+        RunResult refused;
+        refused.mode = options.mode;
+        refused.stop_reason = "the processor in the loop runs ideal mode only (docs/pil.md)";
+        return refused;
+    }
     return options.mode == Mode::realistic ? detail::run_realistic(scenario, options)
                                            : detail::run_ideal(scenario, options);
 }

@@ -346,6 +346,23 @@ std::string summary_json(const Scenario &s, const RunResult &r, const Provenance
             add_fault_reports(j, r.realistic.faults);
         }
     }
+    if (r.pil.enabled) {
+        const PilStats &p = r.pil;
+        Json &pil = j["pil"] = {{"target", p.target},
+                                {"machine", p.machine},
+                                {"image", p.image},
+                                {"periods", p.periods},
+                                {"round_trip_mean_s", p.round_trip_mean_s},
+                                {"round_trip_max_s", p.round_trip_max_s}};
+        // Instructions per period between the image's markers (QEMU's plugin):
+        // null when they were not counted (no plugin, or the run was cut off).
+        pil["instructions"] = p.instructions_counted ? Json{{"periods", p.counted_periods},
+                                                            {"mean", p.instructions_mean},
+                                                            {"max", p.instructions_max},
+                                                            {"min", p.instructions_min}}
+                                                     : Json(nullptr);
+        pil["error"] = p.error.empty() ? Json(nullptr) : Json(p.error);
+    }
     j["wall_time_s"] = r.wall_time_s;
     j["real_time_factor"] = r.real_time_factor;
     j["verdict"] = verdict_name(m.verdict);
@@ -442,6 +459,14 @@ std::string summary_text(const Scenario &s, const RunResult &r, const std::strin
                 m.scaling_active_fraction * 100.0, m.max_scale, m.max_abs_omega_0_radps, m.max_abs_v_0_mps);
     t += format("amplify    ||J^-1 product|| max %.4g, final %.4g\n", m.amplification_max, m.amplification_final);
     t += format("faults     %ld periods, bits 0x%04x\n", m.fault_periods, static_cast<unsigned>(m.fault_bits));
+    if (r.pil.enabled) {
+        t += format("pil        %s on %s, %ld periods, round trip %.3g ms mean", r.pil.target.c_str(),
+                    r.pil.machine.c_str(), r.pil.periods, r.pil.round_trip_mean_s * 1e3);
+        t += r.pil.instructions_counted
+                 ? format(", %.1f instructions per period mean, %llu max\n", r.pil.instructions_mean,
+                          static_cast<unsigned long long>(r.pil.instructions_max))
+                 : std::string(", instructions not counted\n");
+    }
     t += format("wall time  %.3f s (x%.1f real time)\n", r.wall_time_s, r.real_time_factor);
     t += format("verdict    %s: %s\n", verdict_name(m.verdict), m.verdict_reason.c_str());
     if (!out_dir.empty()) {

@@ -15,6 +15,8 @@
 #                           fixed-point core (nsnt_control_task_use_core), N = 1, 3, 10, 20
 #                           trailers, one marker pair around each step (tests/timing,
 #                           bench/qemu_insn)
+#   nsnt_pil_m4f.elf        the task in the loop with nsnt-sim's plant (nsnt-sim --pil m4f,
+#                           docs/pil.md); Cortex-M4F only
 #   qemu_machine.txt        the QEMU board that runs them
 cmake_minimum_required(VERSION 3.25)
 project(nsnt_arm_mps2 C)
@@ -46,7 +48,6 @@ add_library(nsnt_port OBJECT
   startup.c
   semihost.c
   mem.c
-  hal_selftest.c
   ${ea_dir}/nsnt_ea_scenario.c)
 target_include_directories(nsnt_port PUBLIC ${NSNT_ROOT}/firmware/include ${ea_dir} ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(nsnt_port PUBLIC "NSNT_ARM_TARGET=\"${NSNT_ARM_TARGET}\"")
@@ -54,6 +55,11 @@ target_compile_options(nsnt_port PUBLIC -O2)
 nsnt_firmware_warnings(nsnt_port)
 # Keep GCC from turning the byte loops of mem.c back into calls to memcpy.
 set_source_files_properties(mem.c PROPERTIES COMPILE_OPTIONS -fno-tree-loop-distribute-patterns)
+
+# The self-test's HAL backend, for the images that simulate their own world.
+add_library(nsnt_hal_selftest OBJECT hal_selftest.c)
+target_link_libraries(nsnt_hal_selftest PRIVATE nsnt_port)
+nsnt_firmware_warnings(nsnt_hal_selftest)
 
 # nsnt_port_image(<name> <sources...>): an image linked with the port's
 # library, its link map beside it, checked for software double routines.
@@ -72,15 +78,20 @@ function(nsnt_port_image name)
     VERBATIM)
 endfunction()
 
-nsnt_port_image(nsnt_selftest selftest_main.c)
+nsnt_port_image(nsnt_selftest selftest_main.c $<TARGET_OBJECTS:nsnt_hal_selftest>)
 
 foreach(core float fixed)
   foreach(n IN LISTS NSNT_BENCH_SIZES)
     set(image nsnt_bench_${core}_n${n})
-    nsnt_port_image(${image} bench_main.c bench_markers.c)
+    nsnt_port_image(${image} bench_main.c bench_markers.c $<TARGET_OBJECTS:nsnt_hal_selftest>)
     target_compile_definitions(${image}.elf PRIVATE NSNT_BENCH_N=${n} NSNT_BENCH_PERIODS=${NSNT_BENCH_PERIODS})
     if(core STREQUAL "fixed")
       target_compile_definitions(${image}.elf PRIVATE NSNT_BENCH_CORE_FIXED=1)
     endif()
   endforeach()
 endforeach()
+
+# The PIL image: the task with the HAL of the host's readings (hal_pil.c).
+if(NSNT_QEMU_MACHINE STREQUAL "mps2-an386")
+  nsnt_port_image(nsnt_pil_m4f pil_main.c pil_wire.c hal_pil.c bench_markers.c)
+endif()

@@ -13,6 +13,7 @@
 #include "nsnt/sim/run/metrics.hpp"
 #include "nsnt/sim/run/pacer.hpp"
 #include "nsnt/sim/run/sample.hpp"
+#include "nsnt/sim/run/task_endpoint.hpp"
 #include "nsnt/sim/scenario.hpp"
 #include "nsnt/sim/sensors/camera.hpp"
 
@@ -72,6 +73,9 @@ struct RunOptions {
     // Realistic mode over the CAN link: every frame on the simulated bus in
     // candump's log format (--can-log); not owned; may be null.
     std::ostream *can_log = nullptr;
+    // Runs the control task on the emulated MCU instead of in this process
+    // (--pil m4f; ideal mode only, docs/pil.md); not owned; may be null.
+    const PilOptions *pil = nullptr;
 };
 
 // What the CAN link of a realistic run did (can.enabled).
@@ -135,6 +139,7 @@ struct RunResult {
     double real_time_factor = 0.0;     // simulated time / wall time
     std::vector<PeriodSample> samples; // every period when RunOptions::keep_samples
     RealisticStats realistic;          // realistic mode only
+    PilStats pil;                      // RunOptions::pil only
 };
 
 // Returns the guidance pose at t = 0: the firmware reference q_Nr(0) plus the offset.
