@@ -440,8 +440,9 @@ private:
                 continue;
             }
             if (ready == 0) {
-                fail("no answer from the target within " + std::to_string(options_.timeout_s) + " s, waiting for " +
-                     what);
+                char limit[32];
+                std::snprintf(limit, sizeof limit, "%g", options_.timeout_s);
+                fail(std::string("no answer from the target within ") + limit + " s, waiting for " + what);
             }
             const ssize_t k = recv(fd_, rx_.data() + offset + got, n - got, 0);
             if (k < 0 && errno == EINTR) {

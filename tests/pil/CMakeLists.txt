@@ -1,5 +1,8 @@
 # The processor in the loop (nsnt-sim --pil m4f, docs/pil.md):
 #  - pil_wire_test: the protocol's frames and records (host only, no QEMU);
+#  - pil_link_test: the host end's failures (timeout, text instead of a
+#    frame, a wrong frame, QEMU gone or missing, an image without markers)
+#    against stand-ins for QEMU (host only);
 #  - pil.ea_agreement: EA for a few seconds in ideal mode on the emulated
 #    Cortex-M4F and in this process, compared period by period, and the
 #    instructions per period the PIL run reports;
@@ -12,6 +15,10 @@ target_link_libraries(pil_wire_test PRIVATE nsnt_sim GTest::gtest_main)
 target_include_directories(pil_wire_test PRIVATE ${PROJECT_SOURCE_DIR}/ports/arm_mps2)
 nsnt_host_warnings(pil_wire_test)
 gtest_discover_tests(pil_wire_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS pil)
+add_executable(pil_link_test pil_link_test.cpp)
+target_link_libraries(pil_link_test PRIVATE nsnt_sim GTest::gtest_main)
+nsnt_host_warnings(pil_link_test)
+gtest_discover_tests(pil_link_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS pil)
 
 if(TARGET nsnt_insn_count)
   set(plugin $<TARGET_FILE:nsnt_insn_count>)
