@@ -40,8 +40,8 @@ constexpr const char *kDescription =
 
 // Last in --help.
 constexpr const char *kExitStatus = "exit status: 0 the run completed (see the verdict), 1 the outputs could not be\n"
-                                    "written or the --pil link failed, 2 bad arguments or a bad scenario (the\n"
-                                    "message names the culprit).";
+                                    "written, 2 bad arguments or a bad scenario (the message names the culprit);\n"
+                                    "with --pil also 1 when the link to the target failed during the run.";
 
 struct Args {
     std::string scenario;
@@ -159,6 +159,7 @@ void add_options(CLI::App &app, Args &args) {
                                       "KEY a path such as vehicle.trailers[2].Lh (lists from 0); repeatable")
                            ->type_name("KEY=VALUE")
                            ->allow_extra_args(false);
+    detail::add_lcm_options(app, args.lcm);
     app.add_option_function<std::string>(
            "--pil",
            [&args](const std::string &text) {
@@ -178,7 +179,6 @@ void add_options(CLI::App &app, Args &args) {
                    "with --pil: QEMU's instruction-count plugin (default: the build's\n"
                    "libnsnt_insn_count.so); none counts no instructions")
         ->type_name("SO");
-    detail::add_lcm_options(app, args.lcm);
     detail::options_at_most_once(app);
     set->multi_option_policy(CLI::MultiOptionPolicy::TakeAll); // each --set is one more edit
     app.footer(kExitStatus);

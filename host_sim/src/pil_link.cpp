@@ -14,6 +14,7 @@ extern "C" {
 #include "pil_wire.h"
 }
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -27,6 +28,7 @@ extern "C" {
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -166,14 +168,17 @@ public:
         dir_ = dir_template;
         stderr_path_ = dir_ + "/qemu-stderr.txt";
         report_path_ = dir_ + "/insn-report.txt";
-        start_qemu(begin, end);
+        try {
+            start_qemu(begin, end);
+        } catch (const PilError &) {
+            remove_files();
+            throw;
+        }
     }
 
     ~PilTask() override {
         finish();
-        std::remove(stderr_path_.c_str());
-        std::remove(report_path_.c_str());
-        rmdir(dir_.c_str());
+        remove_files();
     }
 
     PilTask(const PilTask &) = delete;
@@ -249,6 +254,12 @@ public:
     }
 
 private:
+    void remove_files() {
+        std::remove(stderr_path_.c_str());
+        std::remove(report_path_.c_str());
+        rmdir(dir_.c_str());
+    }
+
     void start_qemu(std::uint32_t begin, std::uint32_t end) {
         std::vector<std::string> args = {options_.qemu,
                                          "-M",
@@ -292,7 +303,9 @@ private:
             throw PilError(std::string("fork: ") + std::strerror(e));
         }
         if (pid == 0) {
-            // The child: its stdin and stdout the socket, its stderr the file.
+            // The child: its stdin and stdout the socket, its stderr the file;
+            // killed with nsnt-sim should nsnt-sim die without ending it.
+            (void)prctl(PR_SET_PDEATHSIG, SIGKILL);
             if (dup2(fds[1], 0) < 0 || dup2(fds[1], 1) < 0 || dup2(err_fd, 2) < 0) {
                 _exit(126);
             }

@@ -83,11 +83,10 @@ static int16_t configure(uint32_t length, uint32_t sequence)
     ready.check.warnings = 0u;
     ready.max_trailers = (uint32_t)NSNT_MAX_TRAILERS;
     ready.begin_marker = (uint32_t)(uintptr_t)&nsnt_bench_period_begin & ~1u; /* without the Thumb bit */
-    if (!pil_decode_config(&r, &config, PIL_WIRE_MAX_TRAILERS)) {
-        refuse("bad CONFIG record", sequence);
-    }
-    if ((uint32_t)config.controller.model.n_trailers > (uint32_t)NSNT_MAX_TRAILERS) {
+    if ((uint32_t)pil_config_trailers(&r) > (uint32_t)NSNT_MAX_TRAILERS) {
         ready.stage = PIL_STAGE_TRAILERS;
+    } else if (!pil_decode_config(&r, &config, (uint32_t)NSNT_MAX_TRAILERS)) {
+        refuse("bad CONFIG record", sequence);
     } else {
         ready.check = nsnt_control_task_init(&g_task, &config.controller);
         if (ready.check.status != NSNT_OK) {

@@ -334,6 +334,17 @@ void pil_encode_config(pil_writer_t *w, const pil_config_t *config)
     x_config(&t, &copy.controller, &e, PIL_WIRE_MAX_TRAILERS);
 }
 
+uint16_t pil_config_trailers(const pil_reader_t *r)
+{
+    pil_reader_t peek = *r;
+    int32_t core = 0;
+    uint16_t n = 0u;
+    transfer_t t = reading(&peek);
+    x_i32(&t, &core);
+    x_u16(&t, &n);
+    return peek.short_read ? 0u : n;
+}
+
 int16_t pil_decode_config(pil_reader_t *r, pil_config_t *config, uint32_t max_trailers)
 {
     nsnt_controller_cfg_t *c = &config->controller;

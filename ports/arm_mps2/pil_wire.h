@@ -136,6 +136,10 @@ pil_reader_t pil_payload_reader(const unsigned char *frame, uint32_t payload_len
  * payload held exactly one record whose trailer count is in 1..max_trailers
  * and whose enumerations are known, else 0. */
 void pil_encode_config(pil_writer_t *w, const pil_config_t *config);
+/* Returns the trailer count a CONFIG payload holds (0 when it is too short
+ * to hold one), read without decoding: a target built for fewer trailers
+ * says so in READY instead of refusing the frame. */
+uint16_t pil_config_trailers(const pil_reader_t *r);
 int16_t pil_decode_config(pil_reader_t *r, pil_config_t *config, uint32_t max_trailers);
 void pil_encode_ready(pil_writer_t *w, const pil_ready_t *ready);
 int16_t pil_decode_ready(pil_reader_t *r, pil_ready_t *ready);

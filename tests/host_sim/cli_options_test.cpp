@@ -220,7 +220,8 @@ TEST(Cli, HelpExits0WithTheExplanations) {
             out.rfind("usage: nsnt-sim SCENARIO.yaml [--ideal] [--core float|fixed] [--seed N] [--realtime] "
                       "[--duration S]\n"
                       "                [--out DIR] [--no-trace] [--trace-every K] [--can-log FILE] [--quiet]\n"
-                      "                [--set KEY=VALUE] [--lcm [URL]] [--lcm-log FILE]\n\nRuns the nsnt controller",
+                      "                [--set KEY=VALUE] [--lcm [URL]] [--lcm-log FILE] [--pil m4f] [--pil-image ELF]\n"
+                      "                [--pil-plugin SO]\n\nRuns the nsnt controller",
                       0),
             0u)
             << out;

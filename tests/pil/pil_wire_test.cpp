@@ -177,9 +177,12 @@ TEST(PilWire, MalformedRecordsAreRefused)
     // One byte too many.
     r = pil_payload_reader(frame.data(), w.length + 1);
     EXPECT_EQ(pil_decode_config(&r, &d, PIL_WIRE_MAX_TRAILERS), 0);
-    // More trailers than the decoder takes.
+    // More trailers than the decoder takes, told without decoding.
     r = pil_payload_reader(frame.data(), w.length);
+    EXPECT_EQ(pil_config_trailers(&r), 3);
     EXPECT_EQ(pil_decode_config(&r, &d, 2), 0);
+    r = pil_payload_reader(frame.data(), 5); // too short to hold the count
+    EXPECT_EQ(pil_config_trailers(&r), 0);
     // An unknown law (the word after core (4 bytes), n (2), 2n floats and the tractor's 3).
     auto bad = frame;
     bad[PIL_WIRE_HEADER_BYTES + 6 + 4 * (2 * 3 + 3)] = 7;
