@@ -191,8 +191,7 @@ public:
         pil_writer_t w = pil_payload_writer(tx_.data(), static_cast<std::uint32_t>(tx_.size()));
         pil_encode_config(&w, &config);
         send(w, PIL_FRAME_CONFIG, 0);
-        const pil_reader_t r0 = expect(PIL_FRAME_READY, 0);
-        pil_reader_t r = r0;
+        pil_reader_t r = expect(PIL_FRAME_READY, 0);
         pil_ready_t ready{};
         if (!pil_decode_ready(&r, &ready)) {
             fail("bad READY record from the target");
@@ -443,8 +442,14 @@ private:
         }
     }
 
-    // Reads n bytes into rx_ at offset within the timeout; what names the frame for messages.
-    void read_exact(std::size_t offset, std::size_t n, const std::string &what) {
+    // Returns the name of the frame due, for messages: "OUTPUTS 17".
+    static std::string due(pil_frame_type_t type, std::uint32_t sequence) {
+        return std::string(frame_name(static_cast<std::uint16_t>(type))) + " " + std::to_string(sequence);
+    }
+
+    // Reads n bytes into rx_ at offset within the timeout, while frame (type,
+    // sequence) is due. Builds no message unless it fails: a period allocates nothing.
+    void read_exact(std::size_t offset, std::size_t n, pil_frame_type_t type, std::uint32_t sequence) {
         std::size_t got = 0;
         while (got < n) {
             pollfd p{fd_, POLLIN, 0};
@@ -455,14 +460,15 @@ private:
             if (ready == 0) {
                 char limit[32];
                 std::snprintf(limit, sizeof limit, "%g", options_.timeout_s);
-                fail(std::string("no answer from the target within ") + limit + " s, waiting for " + what);
+                fail(std::string("no answer from the target within ") + limit + " s, waiting for " +
+                     due(type, sequence));
             }
             const ssize_t k = recv(fd_, rx_.data() + offset + got, n - got, 0);
             if (k < 0 && errno == EINTR) {
                 continue;
             }
             if (k <= 0) {
-                fail("the target's output ended while waiting for " + what +
+                fail("the target's output ended while waiting for " + due(type, sequence) +
                      (got > 0 || offset > 0 ? " (frame cut short)" : ""));
             }
             got += static_cast<std::size_t>(k);
@@ -471,13 +477,11 @@ private:
 
     // Reads one frame and checks it is type with sequence; returns its payload.
     pil_reader_t expect(pil_frame_type_t type, std::uint32_t sequence) {
-        const std::string what =
-            std::string(frame_name(static_cast<std::uint16_t>(type))) + " " + std::to_string(sequence);
-        read_exact(0, PIL_WIRE_HEADER_BYTES, what);
+        read_exact(0, PIL_WIRE_HEADER_BYTES, type, sequence);
         std::uint16_t got_type = 0;
         std::uint32_t got_sequence = 0, length = 0;
         if (!pil_frame_header(rx_.data(), &got_type, &got_sequence, &length)) {
-            // Not a frame: most likely the image's own console text (a fault).
+            // Not a frame: the image (or whatever runs instead) wrote something else.
             std::string text(reinterpret_cast<const char *>(rx_.data()), PIL_WIRE_HEADER_BYTES);
             pollfd p{fd_, POLLIN, 0};
             char more[256];
@@ -487,11 +491,12 @@ private:
                     text.append(more, static_cast<std::size_t>(k));
                 }
             }
-            fail("bad frame header from the target waiting for " + what + ", it sent: \"" + printable(text) + "\"");
+            fail("bad frame header from the target waiting for " + due(type, sequence) + ", it sent: \"" +
+                 printable(text) + "\"");
         }
-        read_exact(PIL_WIRE_HEADER_BYTES, length + PIL_WIRE_CHECK_BYTES, what);
+        read_exact(PIL_WIRE_HEADER_BYTES, length + PIL_WIRE_CHECK_BYTES, type, sequence);
         if (!pil_frame_check(rx_.data(), length)) {
-            fail("checksum mismatch in a frame from the target waiting for " + what);
+            fail("checksum mismatch in a frame from the target waiting for " + due(type, sequence));
         }
         if (got_type == PIL_FRAME_ERROR) {
             fail("the target refused frame " + std::to_string(got_sequence) + ": " +
@@ -499,7 +504,7 @@ private:
         }
         if (got_type != type || got_sequence != sequence) {
             fail(std::string("the target sent ") + frame_name(got_type) + " " + std::to_string(got_sequence) +
-                 " when " + what + " was due");
+                 " when " + due(type, sequence) + " was due");
         }
         return pil_payload_reader(rx_.data(), length);
     }
