@@ -346,7 +346,7 @@ private:
             kill(pid_, SIGKILL);
             int status = 0;
             (void)waitpid(pid_, &status, 0);
-            exit_status_ = -1;
+            how_it_ended_.clear(); // killed here: nothing to report of its own
             pid_ = -1;
         }
     }
@@ -361,7 +361,8 @@ private:
             int status = 0;
             const pid_t got = waitpid(pid_, &status, WNOHANG);
             if (got == pid_) {
-                exit_status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+                how_it_ended_ = WIFEXITED(status) ? "exited with status " + std::to_string(WEXITSTATUS(status))
+                                                  : "was killed by signal " + std::to_string(WTERMSIG(status));
                 pid_ = -1;
                 return true;
             }
@@ -412,8 +413,8 @@ private:
         if (!wait_exit(0.2)) {
             kill_qemu();
         }
-        if (exit_status_ >= 0) {
-            message += "; qemu-system-arm exited with status " + std::to_string(exit_status_);
+        if (!how_it_ended_.empty()) {
+            message += "; qemu-system-arm " + how_it_ended_;
         }
         const std::string said = printable(read_text(stderr_path_));
         if (!said.empty()) {
@@ -514,7 +515,7 @@ private:
     std::string dir_, stderr_path_, report_path_;
     pid_t pid_ = -1;
     int fd_ = -1;
-    int exit_status_ = -1;
+    std::string how_it_ended_; // "exited with status 4", "was killed by signal 9"; "" while it runs
     std::uint32_t begin_marker_ = 0;
     std::uint32_t sequence_ = 0;
     std::uint32_t max_trailers_ = NSNT_MAX_TRAILERS;

@@ -173,9 +173,18 @@ TEST_F(PilLinkTest, AnEchoIsTheWrongFrame)
 TEST_F(PilLinkTest, EndOfOutputSaysTheExitStatus)
 {
     const std::string what = init_failure(fake_qemu("echo 'qemu stand-in: no such board' >&2\nexit 1"));
-    EXPECT_NE(what.find("pil: the target's output ended while waiting for READY 0"), std::string::npos) << what;
-    EXPECT_NE(what.find("exited with status 1"), std::string::npos) << what;
+    // Gone before CONFIG was sent, or after: either is said.
+    const bool at_send = what.find("pil: cannot send CONFIG to qemu-system-arm") != std::string::npos;
+    const bool at_read = what.find("pil: the target's output ended while waiting for READY 0") != std::string::npos;
+    EXPECT_TRUE(at_send || at_read) << what;
+    EXPECT_NE(what.find("qemu-system-arm exited with status 1"), std::string::npos) << what;
     EXPECT_NE(what.find("its stderr: qemu stand-in: no such board"), std::string::npos) << what;
+}
+
+TEST_F(PilLinkTest, ADeathBySignalIsNamed)
+{
+    const std::string what = init_failure(fake_qemu("kill -9 $$"));
+    EXPECT_NE(what.find("qemu-system-arm was killed by signal 9"), std::string::npos) << what;
 }
 
 TEST_F(PilLinkTest, MissingQemuIsNamed)
