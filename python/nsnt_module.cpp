@@ -179,14 +179,19 @@ struct RunRequest {
     std::optional<std::string> duration; // --duration S
     bool ideal = false;                  // --ideal
     std::string core = "float";          // --core
+    bool trace = true;                   // collect the trace columns (false: nsnt-sim --no-trace)
     bool trace_csv = false;              // also return trace.csv's text
     std::vector<std::string> settings;   // --set KEY=VALUE, in order
 };
 
 // Returns what the Python layer turns into nsnt.Result: summary.json's text,
-// the trace columns, trace.csv's text (or None) and the scenario's warnings.
+// the trace columns (none without request.trace), trace.csv's text (or None)
+// and the scenario's warnings.
 py::dict run_request(const RunRequest &request)
 {
+    if (!request.trace && request.trace_csv) {
+        throw BadInput("trace_csv: trace.csv's text needs the trace (trace=False excludes trace_csv=True)");
+    }
     ParseOptions parse_options;
     if (request.duration) {
         std::string problem;
@@ -238,7 +243,11 @@ py::dict run_request(const RunRequest &request)
     const Provenance provenance{detail::kResolvedName, detail::sha256_hex(resolved)};
     const Scenario &scenario = *parsed.scenario;
 
-    ColumnCollector columns(scenario.vehicle.size(), !request.ideal, period_count(scenario));
+    // Without the trace no observer is installed at all, as nsnt-sim --no-trace: the run builds no record.
+    std::optional<ColumnCollector> columns;
+    if (request.trace) {
+        columns.emplace(scenario.vehicle.size(), !request.ideal, period_count(scenario));
+    }
     TraceWriter trace;
     std::optional<TemporaryDirectory> trace_dir;
     std::string trace_path;
@@ -250,8 +259,8 @@ py::dict run_request(const RunRequest &request)
             throw std::runtime_error(error);
         }
     }
-    BothObservers observers(&columns, request.trace_csv ? &trace : nullptr);
-    options.observer = &observers;
+    BothObservers observers(columns ? &*columns : nullptr, request.trace_csv ? &trace : nullptr);
+    options.observer = request.trace ? &observers : nullptr;
 
     RunResult result;
     {
@@ -266,24 +275,26 @@ py::dict run_request(const RunRequest &request)
     py::dict out;
     out["summary_json"] = summary_json(scenario, result, &provenance);
     out["scenario_yaml"] = resolved;
-    std::string header = trace_header(scenario.vehicle.size(), !request.ideal);
     py::list names;
-    std::size_t start = 0;
-    for (std::size_t comma = header.find(',');; comma = header.find(',', start)) {
-        names.append(header.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-        if (comma == std::string::npos) {
-            break;
+    if (columns) {
+        const std::string header = trace_header(scenario.vehicle.size(), !request.ideal);
+        std::size_t start = 0;
+        for (std::size_t comma = header.find(',');; comma = header.find(',', start)) {
+            names.append(header.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+            if (comma == std::string::npos) {
+                break;
+            }
+            start = comma + 1;
         }
-        start = comma + 1;
     }
     // Each column as the bytes of a native float64 or int64 array, which the
     // package wraps with numpy.frombuffer: no NumPy C API here, so the module
     // does not depend on the NumPy version it is imported with.
     py::list arrays;
     py::list integer;
-    for (std::size_t i = 0; i < columns.size(); ++i) {
-        const std::vector<double> &values = columns.column(i);
-        if (columns.is_integer(i)) {
+    for (std::size_t i = 0; columns && i < columns->size(); ++i) {
+        const std::vector<double> &values = columns->column(i);
+        if (columns->is_integer(i)) {
             std::vector<std::int64_t> whole(values.size());
             for (std::size_t k = 0; k < values.size(); ++k) {
                 whole[k] = static_cast<std::int64_t>(values[k]);
@@ -292,7 +303,7 @@ py::dict run_request(const RunRequest &request)
         } else {
             arrays.append(py::bytes(reinterpret_cast<const char *>(values.data()), values.size() * sizeof(double)));
         }
-        integer.append(columns.is_integer(i));
+        integer.append(columns->is_integer(i));
     }
     out["columns"] = names;
     out["arrays"] = arrays;
@@ -327,7 +338,7 @@ PYBIND11_MODULE(_nsnt, m)
     m.def(
         "run",
         [](const std::string &scenario, bool from_text, const std::string &text_name, std::optional<std::string> seed,
-           std::optional<std::string> duration, bool ideal, const std::string &core, bool trace_csv,
+           std::optional<std::string> duration, bool ideal, const std::string &core, bool trace, bool trace_csv,
            std::vector<std::string> settings) {
             RunRequest request;
             request.scenario = scenario;
@@ -337,12 +348,14 @@ PYBIND11_MODULE(_nsnt, m)
             request.duration = std::move(duration);
             request.ideal = ideal;
             request.core = core;
+            request.trace = trace;
             request.trace_csv = trace_csv;
             request.settings = std::move(settings);
             return nsnt::sim::run_request(request);
         },
         py::arg("scenario"), py::arg("from_text"), py::arg("text_name"), py::arg("seed"), py::arg("duration"),
-        py::arg("ideal"), py::arg("core"), py::arg("trace_csv"), py::arg("settings"),
-        "One SIL run; returns summary.json's text, the trace columns and arrays, trace.csv's text or None, "
+        py::arg("ideal"), py::arg("core"), py::arg("trace"), py::arg("trace_csv"), py::arg("settings"),
+        "One SIL run; returns summary.json's text, the trace columns and arrays (none without trace), "
+        "trace.csv's text or None, "
         "the warnings. Raises ScenarioError on input nsnt-sim refuses.");
 }

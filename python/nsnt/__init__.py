@@ -33,7 +33,7 @@ class Result:
     """What one run returns."""
 
     summary: dict  # summary.json's content
-    trace: Dict[str, np.ndarray]  # trace.csv's columns, by name, in the file's order
+    trace: Optional[Dict[str, np.ndarray]]  # trace.csv's columns, by name, in the file's order; None: trace=False
     trace_csv: Optional[str] = None  # trace.csv's text, when asked for (trace_csv=True)
     warnings: List[str] = field(default_factory=list)  # the scenario's warnings, as nsnt-sim prints them
     scenario_yaml: str = ""  # the resolved scenario, overrides applied (nsnt-sim --out's scenario.yaml)
@@ -86,24 +86,24 @@ def _settings(overrides):
     return settings
 
 
-def _run(scenario, from_text, text_name, overrides, seed, ideal, core, duration, trace_csv):
+def _run(scenario, from_text, text_name, overrides, seed, ideal, core, duration, trace, trace_csv):
     settings = _settings(overrides)
     if not isinstance(core, str):
         raise TypeError(f"core must be 'float' or 'fixed', not {type(core).__name__}")
     raw = _nsnt.run(scenario, from_text, text_name,
                     None if seed is None else _whole_text("seed", seed),
                     None if duration is None else _real_text("duration", duration),
-                    bool(ideal), core, bool(trace_csv), settings)
+                    bool(ideal), core, bool(trace), bool(trace_csv), settings)
     # Native-endian bytes of each column (see nsnt_module.cpp); a writable copy.
-    trace = {name: np.frombuffer(data, dtype=np.int64 if integer else np.float64).copy()
-             for name, data, integer in zip(raw["columns"], raw["arrays"], raw["integer"])}
-    return Result(summary=json.loads(raw["summary_json"]), trace=trace,
+    columns = {name: np.frombuffer(data, dtype=np.int64 if integer else np.float64).copy()
+               for name, data, integer in zip(raw["columns"], raw["arrays"], raw["integer"])}
+    return Result(summary=json.loads(raw["summary_json"]), trace=columns if trace else None,
                   trace_csv=raw["trace_csv"], warnings=list(raw["warnings"]), scenario_yaml=raw["scenario_yaml"])
 
 
 def run(scenario: Union[str, os.PathLike], overrides: Optional[Mapping[str, object]] = None,
         seed: Optional[int] = None, ideal: bool = False, core: str = "float",
-        duration: Optional[float] = None, trace_csv: bool = False) -> Result:
+        duration: Optional[float] = None, trace: bool = True, trace_csv: bool = False) -> Result:
     """Runs the scenario file at path scenario and returns its Result.
 
     overrides maps a key path ("vehicle.trailers[2].Lh") to its new value,
@@ -111,19 +111,21 @@ def run(scenario: Union[str, os.PathLike], overrides: Optional[Mapping[str, obje
     text). seed replaces sensors.seed (nsnt-sim --seed; None: the file's), ideal
     selects the ideal mode (--ideal; default realistic), core is "float" or
     "fixed" (--core), duration replaces the file's duration in s
-    (--duration), trace_csv=True also returns trace.csv's text. Raises
-    ScenarioError with nsnt-sim's message for input it refuses.
+    (--duration), trace=False returns the summary only (Result.trace is None;
+    the run builds no trace at all, as nsnt-sim --no-trace), trace_csv=True also
+    returns trace.csv's text (not with trace=False). Raises ScenarioError with
+    nsnt-sim's message for input it refuses.
     """
     path = os.fspath(scenario)
     if not isinstance(path, str):
         path = os.fsdecode(path)
-    return _run(path, False, "", overrides, seed, ideal, core, duration, trace_csv)
+    return _run(path, False, "", overrides, seed, ideal, core, duration, trace, trace_csv)
 
 
 def run_text(yaml_text: str, name: str = "<text>", overrides: Optional[Mapping[str, object]] = None,
              seed: Optional[int] = None, ideal: bool = False, core: str = "float",
-             duration: Optional[float] = None, trace_csv: bool = False) -> Result:
+             duration: Optional[float] = None, trace: bool = True, trace_csv: bool = False) -> Result:
     """As run(), for a scenario given as YAML text; messages call it name."""
     if not isinstance(yaml_text, str):
         raise TypeError(f"yaml_text must be a str, not {type(yaml_text).__name__}")
-    return _run(yaml_text, True, name, overrides, seed, ideal, core, duration, trace_csv)
+    return _run(yaml_text, True, name, overrides, seed, ideal, core, duration, trace, trace_csv)

@@ -81,6 +81,27 @@ def test_duration_and_core_reach_the_run(tmp_path):
     assert nsnt.run(EA, ideal=True, duration=1).trace_csv is None
 
 
+@pytest.mark.parametrize("ideal", [True, False], ids=["ideal", "realistic"])
+def test_summary_only_run_is_nsnt_sims_no_trace(tmp_path, ideal):
+    mode = ["--ideal"] if ideal else []
+    done = run_sim(EA, *mode, "--duration", 4, "--seed", 3, "--no-trace", "--out", tmp_path, "--quiet")
+    assert done.returncode == 0, done.stderr
+    assert not (tmp_path / "trace.csv").exists()
+    result = nsnt.run(EA, ideal=ideal, duration=4, seed=3, trace=False)
+    assert result.trace is None and result.trace_csv is None
+    cli_summary = json.loads((tmp_path / "summary.json").read_text())
+    assert without_wall_clock(result.summary) == without_wall_clock(cli_summary)
+    # The trace changes nothing in the run: the same summary with it.
+    traced = nsnt.run(EA, ideal=ideal, duration=4, seed=3)
+    assert without_wall_clock(traced.summary) == without_wall_clock(result.summary)
+    assert len(traced.trace["t"]) == result.summary["periods"]
+
+
+def test_summary_only_run_has_no_trace_csv():
+    with pytest.raises(nsnt.ScenarioError, match="^trace_csv: "):
+        nsnt.run(EA, duration=1, trace=False, trace_csv=True)
+
+
 # A scenario file with one fault, and what it breaks.
 BAD_EDITS = {
     "negative_duration": ("duration: 120.0", "duration: -1.0"),
