@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -157,6 +158,11 @@ private:
     std::string path_;
 };
 
+// One run at a time per process: the SIL's host HAL (hal/host/, the firmware's
+// hal.h) is one static state, which a run sets and reads every period, so two
+// runs at once would read each other's sensors. Runs in parallel need processes.
+std::mutex g_run_mutex;
+
 // Returns the whole file at path (it was just written by this process).
 std::string read_text(const std::string &path)
 {
@@ -264,7 +270,8 @@ py::dict run_request(const RunRequest &request)
 
     RunResult result;
     {
-        py::gil_scoped_release release; // the run touches no Python object
+        py::gil_scoped_release release; // the run touches no Python object; other Python threads go on
+        const std::lock_guard<std::mutex> one_run(g_run_mutex);
         result = run(scenario, options);
     }
     if (!result.completed && result.periods == 0) {

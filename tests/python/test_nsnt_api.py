@@ -4,6 +4,7 @@ NSNT_SIM is the nsnt-sim of the same build; the package comes from PYTHONPATH
 (tests/python/CMakeLists.txt points it at the build's module directory).
 """
 
+import concurrent.futures
 import json
 import os
 import pathlib
@@ -100,6 +101,18 @@ def test_summary_only_run_is_nsnt_sims_no_trace(tmp_path, ideal):
 def test_summary_only_run_has_no_trace_csv():
     with pytest.raises(nsnt.ScenarioError, match="^trace_csv: "):
         nsnt.run(EA, duration=1, trace=False, trace_csv=True)
+
+
+def test_runs_in_threads_are_the_runs_one_after_another():
+    # The SIL's host HAL is one per process: runs started from several threads
+    # must not share it mid-run, or they read each other's sensors.
+    seeds = range(1, 7)
+    alone = {seed: nsnt.run(EA, duration=2, seed=seed, trace=False).summary for seed in seeds}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=3) as pool:
+        together = dict(zip(seeds, pool.map(lambda seed: nsnt.run(EA, duration=2, seed=seed, trace=False).summary,
+                                            seeds)))
+    for seed in seeds:
+        assert without_wall_clock(together[seed]) == without_wall_clock(alone[seed]), seed
 
 
 # A scenario file with one fault, and what it breaks.
