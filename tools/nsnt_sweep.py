@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """nsnt-sweep: many SIL runs of one scenario on a Dask cluster, one table of their summaries.
 
-    nsnt-sweep SWEEP.yaml [--out DIR] [--scheduler ADDRESS] [--workers N] [--threads] [--batch N]
+    nsnt-sweep SWEEP.yaml [--out DIR] [--scheduler ADDRESS] [--workers N] [--batch N]
     nsnt-sweep plot DIR [--metric COLUMN]
 
 A sweep file names a base scenario, axes over any of its keys (lists, grids or
@@ -658,17 +658,16 @@ def _open_cluster(args: argparse.Namespace) -> Tuple[Any, Any]:
 
     if args.scheduler:
         return Client(args.scheduler, timeout=args.connect_timeout), None
-    workers = args.workers or os.cpu_count() or 1
-    if args.threads:
-        cluster = LocalCluster(n_workers=1, threads_per_worker=workers, processes=False, dashboard_address=None)
-    else:
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+    # Processes of one thread each: nsnt runs one run at a time per process (docs/python.md).
+    cluster = LocalCluster(n_workers=args.workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                           dashboard_address=None)
     return Client(cluster), cluster
 
 
-def _worker_threads(client: Any) -> int:
-    info = client.scheduler_info()
-    return sum(w.get("nthreads", 1) for w in info.get("workers", {}).values())
+def _worker_processes(client: Any) -> Tuple[int, int]:
+    """Returns the cluster's worker processes and their threads."""
+    workers = client.scheduler_info().get("workers", {}).values()
+    return len(workers), sum(w.get("nthreads", 1) for w in workers)
 
 
 def command_run(args: argparse.Namespace) -> int:
@@ -706,13 +705,17 @@ def command_run(args: argparse.Namespace) -> int:
         futures = None
         try:
             client, cluster = _open_cluster(args)
-            threads = _worker_threads(client)
+            processes, threads = _worker_processes(client)
             t_runs = time.perf_counter()
             t_cluster = t_runs
-            batch = args.batch or sweep.batch or _default_batch(len(pending), threads)
-            print(f"{PROG}: {threads} worker threads, {batch} runs per task "
+            batch = args.batch or sweep.batch or _default_batch(len(pending), processes)
+            print(f"{PROG}: {processes} worker processes, {batch} runs per task "
                   f"({math.ceil(len(pending) / batch)} tasks), cluster up in {t_runs - t_start:.1f} s",
                   file=sys.stderr)
+            if threads > processes:
+                print(f"{PROG}: warning: the workers have {threads} threads: nsnt runs one run at a time per "
+                      f"process, so only {processes} run at once (start workers with --nthreads 1 and "
+                      f"--nworkers N, docs/sweeps.md)", file=sys.stderr)
             scenario_name = os.path.relpath(sweep.scenario)
             text = client.scatter(sweep.scenario_text, broadcast=True) if args.scheduler else sweep.scenario_text
             tasks = []
@@ -816,9 +819,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         parser.add_argument("--out", help="output folder (default out/sweeps/NAME); an existing one is resumed")
         parser.add_argument("--scheduler", help="address of a running Dask scheduler (tcp://HOST:8786); "
                                                 "default: a LocalCluster on this machine")
-        parser.add_argument("--workers", type=int, help="LocalCluster workers (default: one per core)")
-        parser.add_argument("--threads", action="store_true",
-                            help="LocalCluster of one process with --workers threads instead of processes")
+        parser.add_argument("--workers", type=int,
+                            help="LocalCluster worker processes, one thread each (default: one per core)")
         parser.add_argument("--batch", type=int, help="runs per Dask task (default: the sweep's batch, "
                                                                 "else about 16 tasks per worker, at most 50 runs)")
         parser.add_argument("--connect-timeout", type=float, default=30.0, help="seconds to reach --scheduler")

@@ -1,9 +1,9 @@
 """The figures of a finished sweep (nsnt-sweep plot DIR, docs/sweeps.md).
 
-A robustness map in the spirit of Sec. V of Michałek's paper: a metric (by
-default the steady error bound) over one or two axes of the sweep, each point
-the worst of its seeds, the points where a run jackknifed marked and those nsnt
-refused shown apart; and histograms of metrics over the runs (over the seeds of
+A robustness map in the spirit of Sec. V of Michałek's paper: a metric (the
+sweep file's, as the steady error bound) over one or two axes of the sweep,
+each point the worst of its seeds, the points where a run jackknifed after the
+transient marked and those nsnt refused shown apart; and histograms of metrics over the runs (over the seeds of
 each point, for a Monte Carlo sweep). Reads DIR/results.parquet and
 DIR/plan.json; writes DIR/figures/*.png.
 """
@@ -15,8 +15,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Dict, List, Optional
 
-JACKKNIFE = "jackknife.events"  # summary.json's count of jackknife events of a run
+# summary.json's periods of a run jackknifed after the transient (from errors.steady_from_s):
+# a jackknife there makes the run poor; one only in the transient does not (docs/scenarios.md).
+JACKKNIFE = "jackknife.steady_periods"
 MAX_HISTOGRAM_POINTS = 6  # above this many points a histogram pools all runs
+LOG_SPAN = 100.0  # a histogram of positive values whose max passes LOG_SPAN x their min gets log bins
 
 
 @dataclass
@@ -26,7 +29,7 @@ class MapCells:
     x: List[Any]  # the x axis values, in the table's order
     y: List[Any]  # the y axis values ([None] without a y axis)
     value: List[List[float]]  # [j][i]: the worst (largest) metric over the seeds of (x[i], y[j]); nan: no ok run
-    jackknife: List[List[bool]]  # [j][i]: some run of the point jackknifed
+    jackknife: List[List[bool]]  # [j][i]: some run of the point jackknifed after the transient
     refused: List[List[bool]]  # [j][i]: no run of the point finished (nsnt refused them, or they failed)
 
 
@@ -86,18 +89,20 @@ def _plot_map(plt: Any, records: List[Dict[str, Any]], plan: Dict[str, Any], x: 
                 if cells.jackknife[j][i]:
                     ax.add_patch(plt.Rectangle((i - 0.5, j - 0.5), 1, 1, fill=False, hatch="xx", edgecolor="red",
                                                linewidth=1.5))
-                ax.text(i, j, f"{value[j, i]:.3g}", ha="center", va="center", fontsize=7, color="white")
+                light = image.norm(value[j, i]) > 0.6  # the upper part of viridis is light
+                ax.text(i, j, f"{value[j, i]:.3g}", ha="center", va="center", fontsize=7,
+                        color="black" if light else "white")
         ax.set_xticks(range(len(cells.x)), [_label(v) for v in cells.x])
         ax.set_yticks(range(len(cells.y)), [_label(v) for v in cells.y])
         ax.set_ylabel(y)
-        title += "; red hatching: jackknife"
+        title += "\nred hatching: jackknife after the transient (jackknife.steady_periods > 0)"
     else:
         positions = np.arange(len(cells.x)) if not all(isinstance(v, (int, float)) for v in cells.x) \
             else np.array(cells.x, dtype=float)
         row = value[0]
         ax.plot(positions, row, "o-", label=f"worst of the seeds")
         knives = [i for i in range(len(cells.x)) if cells.jackknife[0][i]]
-        ax.plot(positions[knives], row[knives], "x", color="red", markersize=10, mew=2, label="jackknife")
+        ax.plot(positions[knives], row[knives], "x", color="red", markersize=10, mew=2, label="jackknife after the transient")
         for i in range(len(cells.x)):
             if cells.refused[0][i]:
                 ax.axvline(positions[i], color="0.7", linestyle=":")
@@ -116,20 +121,30 @@ def _plot_histogram(plt: Any, records: List[Dict[str, Any]], plan: Dict[str, Any
     axes = [a["name"] for a in plan["axes"]]
     ok = [r for r in records if r["status"] == "ok" and r.get(metric) is not None]
     points = _distinct([tuple(r[a] for a in axes) for r in ok])
+    import numpy as np
+
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    every = np.array([r[metric] for r in ok], dtype=float)
+    bins: Any = "auto"
+    if every.size and every.min() > 0 and every.max() > LOG_SPAN * every.min():
+        # Values over decades (a run that went wrong among good ones): log bins keep both visible.
+        bins = np.geomspace(every.min(), every.max(), 40)
+        ax.set_xscale("log")
     if 1 < len(points) <= MAX_HISTOGRAM_POINTS:
         for point in points:
             values = [r[metric] for r in ok if tuple(r[a] for a in axes) == point]
-            ax.hist(values, bins="auto", histtype="step", linewidth=1.5,
+            ax.hist(values, bins=bins, histtype="step", linewidth=1.5,
                     label=", ".join(f"{a}={_label(v)}" for a, v in zip(axes, point)))
         ax.legend(fontsize=7)
         what = f"{len(ok)} runs, per point"
     else:
-        ax.hist([r[metric] for r in ok], bins="auto")
+        ax.hist(every, bins=bins)
         what = f"{len(ok)} runs" + (f" of {len(points)} points pooled" if len(points) > 1 else "")
+    if ok:
+        what += f"; median {np.median(every):.3g}, max {every.max():.3g}"
     ax.set_xlabel(metric)
     ax.set_ylabel("runs")
-    ax.set_title(f"{plan['name']}: {metric} over {plan['seeds']} seed(s) ({what})", fontsize=9)
+    ax.set_title(f"{plan['name']}: {metric} over {plan['seeds']} seed(s)\n({what})", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

@@ -133,7 +133,7 @@ def test_second_invocation_runs_nothing(small):
     again = sweep(file, "--out", out, "--workers", 2)
     assert again.returncode == 0, again.stderr
     assert "12 already in" in again.stderr and "0 to run" in again.stderr
-    assert "worker threads" not in again.stderr  # no cluster was started
+    assert "worker processes" not in again.stderr  # no cluster was started
     assert (out / "runs.jsonl").read_bytes() == log_before
     assert (out / "results.csv").read_bytes() == before
 
@@ -146,7 +146,7 @@ def test_interrupted_sweep_runs_only_what_is_missing(small, tmp_path):
     kept = lines[:7]
     # The last record cut short, as by a kill while it was written: dropped, and that run run again.
     (resumed / "runs.jsonl").write_text("".join(kept) + lines[7][:25])
-    again = sweep(file, "--out", resumed, "--workers", 2, "--threads")
+    again = sweep(file, "--out", resumed, "--workers", 1)
     assert again.returncode == 0, again.stderr
     assert "7 already in" in again.stderr and "5 to run" in again.stderr
     assert len((resumed / "runs.jsonl").read_text().splitlines()) == 12
