@@ -568,13 +568,13 @@ def read_records(out: Path) -> Dict[str, Dict[str, Any]]:
 
 
 class RecordLog:
-    """out/runs.jsonl, open for appending: each record written as one line and flushed."""
+    """out/runs.jsonl, open for appending: each record one line, a task's records flushed to disk together."""
 
     def __init__(self, out: Path):
         self.file = open(out / RECORDS, "a", encoding="utf-8")
 
-    def append(self, record: Dict[str, Any]) -> None:
-        self.file.write(json.dumps(record, allow_nan=True) + "\n")
+    def append(self, records: List[Dict[str, Any]]) -> None:
+        self.file.write("".join(json.dumps(record, allow_nan=True) + "\n" for record in records))
         self.file.flush()
         os.fsync(self.file.fileno())
 
@@ -647,9 +647,10 @@ def _csv_cell(value: Any) -> str:
 # The command.
 
 def _default_batch(pending: int, workers: int) -> int:
-    """Runs per Dask task: about 16 tasks per worker, so the last tasks even out the load, and at
-    most 50 runs (a few seconds of work) so that progress and saving stay fine-grained."""
-    return max(1, min(50, math.ceil(pending / (16 * max(1, workers)))))
+    """Runs per Dask task: about 50 tasks per worker, so that the last tasks even out the load (a
+    task costs Dask milliseconds, a run tens of them), and at most 20 runs (a second or two of
+    work) so that progress and saving stay fine-grained."""
+    return max(1, min(20, math.ceil(pending / (50 * max(1, workers)))))
 
 
 def _open_cluster(args: argparse.Namespace) -> Tuple[Any, Any]:
@@ -657,7 +658,18 @@ def _open_cluster(args: argparse.Namespace) -> Tuple[Any, Any]:
     from distributed import Client, LocalCluster
 
     if args.scheduler:
-        return Client(args.scheduler, timeout=args.connect_timeout), None
+        try:
+            client = Client(args.scheduler, timeout=args.connect_timeout)
+        except (OSError, TimeoutError, ValueError) as e:
+            raise SweepError(f"--scheduler {args.scheduler}: cannot connect within {args.connect_timeout:g} s: "
+                             f"{e}") from None
+        try:
+            client.wait_for_workers(1, timeout=args.connect_timeout)
+        except TimeoutError:
+            client.close()
+            raise SweepError(f"--scheduler {args.scheduler}: no worker joined within {args.connect_timeout:g} s "
+                             f"(start some: dask worker {args.scheduler}, docs/sweeps.md)") from None
+        return client, None
     # Processes of one thread each: nsnt runs one run at a time per process (docs/python.md).
     cluster = LocalCluster(n_workers=args.workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
                            dashboard_address=None)
@@ -692,6 +704,8 @@ def command_run(args: argparse.Namespace) -> int:
     client = cluster = None
     interrupted = False
     ran = 0  # runs recorded by this invocation
+    busy_s = 0.0  # the sum of their own wall_time_s (the SIL's run loops)
+    processes = 0
     if pending:
         _need("distributed", "tqdm")
         from distributed import as_completed
@@ -702,7 +716,6 @@ def command_run(args: argparse.Namespace) -> int:
                              "./scripts/nsnt.sh build puts it on the project venv's path)")
         log = RecordLog(out)
         bar = None
-        futures = None
         try:
             client, cluster = _open_cluster(args)
             processes, threads = _worker_processes(client)
@@ -723,9 +736,8 @@ def command_run(args: argparse.Namespace) -> int:
                 part = [(r.index, r.key, r.point, r.seed, r.overrides) for r in pending[i:i + batch]]
                 tasks.append(client.submit(run_batch, text, scenario_name, sweep.ideal, sweep.core, sweep.duration_s,
                                            part, pure=False))
-            futures = as_completed(tasks)
             bar = tqdm(total=len(pending), unit="run", desc=sweep.name, disable=args.no_progress, file=sys.stderr)
-            for future in futures:
+            for future in as_completed(tasks):
                 try:
                     batch_records = future.result()
                 except Exception as e:  # the task itself was lost (a worker died): record each of its runs
@@ -733,9 +745,10 @@ def command_run(args: argparse.Namespace) -> int:
                     batch_records = [{"run": r.index, "key": r.key, "status": STATUS_ERROR,
                                       "error": f"{type(e).__name__}: {e}", **r.point, "seed": r.seed}
                                      for r in pending[index * batch:(index + 1) * batch]]
+                log.append(batch_records)
                 for record in batch_records:
-                    log.append(record)
                     records[record["key"]] = record
+                    busy_s += record.get("wall_time_s") or 0.0
                 ran += len(batch_records)
                 bar.update(len(batch_records))
         except KeyboardInterrupt:
@@ -757,9 +770,13 @@ def command_run(args: argparse.Namespace) -> int:
     print(f"{PROG}: {len(rows)} of {len(runs)} runs in {out / TABLE_CSV} and {TABLE_PARQUET}: "
           f"{counts[STATUS_OK]} ok, {counts[STATUS_FAILED]} refused by nsnt, {counts[STATUS_ERROR]} errors",
           file=sys.stderr)
-    rate = f", {ran / (t_end_runs - t_runs):.1f} runs/s" if ran > 0 and t_end_runs > t_runs else ""
+    rate = ""
+    if ran > 0 and t_end_runs > t_runs:
+        rate = (f", {ran / (t_end_runs - t_runs):.1f} runs/s; the runs' own wall_time_s add up to {busy_s:.1f} s, "
+                f"{100 * busy_s / (max(1, processes) * (t_end_runs - t_runs)):.1f} % of {processes} workers x that time")
     print(f"{PROG}: wall time {t_end - t_start:.2f} s: {ran} runs in {t_end_runs - t_runs:.2f} s{rate} "
-          f"(cluster start {t_cluster - t_start:.2f} s, tables {t_end - t_end_runs:.2f} s)", file=sys.stderr)
+          f"(cluster start {t_cluster - t_start:.2f} s, tables {t_end - t_end_runs:.2f} s); load average "
+          f"{_load_average()}", file=sys.stderr)
     for row in rows:
         if row["status"] != STATUS_OK:
             print(f"{PROG}: run {row['run']} ({_describe(sweep, row)}): {row['status']}: {row['error']}",
@@ -770,6 +787,14 @@ def command_run(args: argparse.Namespace) -> int:
               f"resume", file=sys.stderr)
         return EXIT_INTERRUPTED
     return EXIT_RUN_ERROR if counts[STATUS_ERROR] or len(rows) < len(runs) else 0
+
+
+def _load_average() -> str:
+    """Returns the 1, 5 and 15 minute load averages, or "unknown" where the system has none."""
+    try:
+        return " ".join(f"{v:.2f}" for v in os.getloadavg())
+    except OSError:
+        return "unknown"
 
 
 def _describe(sweep: Sweep, row: Dict[str, Any]) -> str:
@@ -822,7 +847,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         parser.add_argument("--workers", type=int,
                             help="LocalCluster worker processes, one thread each (default: one per core)")
         parser.add_argument("--batch", type=int, help="runs per Dask task (default: the sweep's batch, "
-                                                                "else about 16 tasks per worker, at most 50 runs)")
+                                                      "else about 50 tasks per worker, at most 20 runs)")
         parser.add_argument("--connect-timeout", type=float, default=30.0, help="seconds to reach --scheduler")
         parser.add_argument("--no-progress", action="store_true", help="no progress bar")
         args = parser.parse_args(argv)

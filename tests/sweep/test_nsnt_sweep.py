@@ -157,6 +157,27 @@ def test_interrupted_sweep_runs_only_what_is_missing(small, tmp_path):
         assert without_wall_clock(a) == without_wall_clock(b)
 
 
+def test_existing_cluster_gives_the_same_table(small, tmp_path):
+    from distributed import LocalCluster
+
+    file, out, done = small
+    # A cluster nsnt-sweep did not start, its worker with two threads: they take turns with the runs.
+    with LocalCluster(n_workers=1, threads_per_worker=2, processes=True, dashboard_address=None) as cluster:
+        again = sweep(file, "--out", tmp_path / "out", "--scheduler", cluster.scheduler_address)
+    assert again.returncode == 0, again.stderr
+    assert "warning: the workers have 2 threads" in again.stderr
+    first = pq.read_table(out / "results.parquet").to_pylist()
+    second = pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()
+    assert [without_wall_clock(r) for r in second] == [without_wall_clock(r) for r in first]
+
+
+def test_unreachable_scheduler_is_named(small, tmp_path):
+    file, out, done = small
+    refused = sweep(file, "--out", tmp_path / "out", "--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", 2)
+    assert refused.returncode == 2
+    assert refused.stderr.splitlines()[-1].startswith("nsnt-sweep: --scheduler tcp://127.0.0.1:9: cannot connect")
+
+
 def test_map_cells_are_the_worst_seed(small):
     file, out, done = small
     plan = json.loads((out / "plan.json").read_text())
