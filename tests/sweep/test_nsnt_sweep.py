@@ -143,13 +143,16 @@ def test_interrupted_sweep_runs_only_what_is_missing(small, tmp_path):
     resumed = tmp_path / "resumed"
     resumed.mkdir()
     lines = (out / "runs.jsonl").read_text().splitlines(keepends=True)
-    kept = lines[:7]
+    # A record of a run that ended in an error (not nsnt's refusal): that run is run again.
+    lost = json.loads(lines[0])
+    lost.update(status="error", error="KilledWorker: lost")
+    kept = [json.dumps(lost) + "\n"] + lines[1:7]
     # The last record cut short, as by a kill while it was written: dropped, and that run run again.
     (resumed / "runs.jsonl").write_text("".join(kept) + lines[7][:25])
     again = sweep(file, "--out", resumed, "--workers", 1)
     assert again.returncode == 0, again.stderr
-    assert "7 already in" in again.stderr and "5 to run" in again.stderr
-    assert len((resumed / "runs.jsonl").read_text().splitlines()) == 12
+    assert "6 already in" in again.stderr and "6 to run" in again.stderr
+    assert len((resumed / "runs.jsonl").read_text().splitlines()) == 13  # the error's record stays, the newer wins
     first = pq.read_table(out / "results.parquet").to_pylist()
     second = pq.read_table(resumed / "results.parquet").to_pylist()
     assert len(second) == 12
