@@ -174,11 +174,13 @@ def test_existing_cluster_gives_the_same_table(small, tmp_path):
     assert [without_wall_clock(r) for r in second] == [without_wall_clock(r) for r in first]
 
 
-def test_unreachable_scheduler_is_named(small, tmp_path):
+def test_unreachable_scheduler_is_named(small, tmp_path, capsys):
     file, out, done = small
-    refused = sweep(file, "--out", tmp_path / "out", "--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", 2)
-    assert refused.returncode == 2
-    assert refused.stderr.splitlines()[-1].startswith("nsnt-sweep: --scheduler tcp://127.0.0.1:9: cannot connect")
+    status = nsnt_sweep.main([str(file), "--out", str(tmp_path / "out"), "--scheduler", "tcp://127.0.0.1:9",
+                              "--connect-timeout", "2", "--no-progress"])
+    assert status == 2
+    last = capsys.readouterr().err.splitlines()[-1]
+    assert last.startswith("nsnt-sweep: --scheduler tcp://127.0.0.1:9: cannot connect"), last
 
 
 def test_map_cells_are_the_worst_seed(small):
@@ -249,14 +251,24 @@ BAD_SWEEPS = {
 
 
 @pytest.mark.parametrize("case", sorted(BAD_SWEEPS))
-def test_bad_sweep_file_is_refused_naming_file_line_and_key(tmp_path, case):
+def test_bad_sweep_file_is_refused_naming_file_line_and_key(tmp_path, case, capsys):
     text, line, key, message = BAD_SWEEPS[case]
     file = tmp_path / "bad.yaml"
     file.write_text(text.format(EA=EA))
+    # In-process (the command's main), to spare a Python start per case; the CLI's stderr is the same text.
+    status = nsnt_sweep.main([str(file), "--out", str(tmp_path / "out")])
+    assert status == 2
+    err = capsys.readouterr().err
+    prefix = f"nsnt-sweep: {file}:{line}: " + (f"{key}: " if key else "")
+    assert err.startswith(prefix), err
+    assert message in err
+    assert err.count("\n") == 1  # one line, no traceback
+    assert not (tmp_path / "out").exists()
+
+
+def test_bad_sweep_file_from_the_command_line(tmp_path):
+    file = tmp_path / "bad.yaml"
+    file.write_text(f"scenario: {EA}\nseeds: [1]\nrepeats: 3\n")
     done = sweep(file, "--out", tmp_path / "out", timeout=60)
     assert done.returncode == 2
-    prefix = f"nsnt-sweep: {file}:{line}: " + (f"{key}: " if key else "")
-    assert done.stderr.startswith(prefix), done.stderr
-    assert message in done.stderr
-    assert done.stderr.count("\n") == 1  # one line, no traceback
-    assert not (tmp_path / "out").exists()
+    assert done.stderr == f"nsnt-sweep: {file}:3: repeats: unknown key (known: {', '.join(nsnt_sweep.SWEEP_KEYS)})\n"
