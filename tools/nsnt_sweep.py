@@ -714,6 +714,12 @@ def command_run(args: argparse.Namespace) -> int:
         if importlib.util.find_spec("nsnt") is None:
             raise SweepError("the nsnt Python package is not importable here (docs/python.md: "
                              "./scripts/nsnt.sh build puts it on the project venv's path)")
+        if __name__ != "__main__":
+            # Imported (not run as the script): send run_batch by value all the same, so that the
+            # workers need only the nsnt package, not tools/ on their path.
+            import cloudpickle
+
+            cloudpickle.register_pickle_by_value(sys.modules[__name__])
         log = RecordLog(out)
         bar = None
         try:
