@@ -4,6 +4,7 @@ NSNT_SIM is the nsnt-sim of the same build; the package comes from PYTHONPATH
 (tests/python/CMakeLists.txt points it at the build's module directory).
 """
 
+import concurrent.futures
 import json
 import os
 import pathlib
@@ -79,6 +80,39 @@ def test_duration_and_core_reach_the_run(tmp_path):
     assert result.trace_csv == (tmp_path / "trace.csv").read_text()
     # Without trace_csv the text is not made; the columns are.
     assert nsnt.run(EA, ideal=True, duration=1).trace_csv is None
+
+
+@pytest.mark.parametrize("ideal", [True, False], ids=["ideal", "realistic"])
+def test_summary_only_run_is_nsnt_sims_no_trace(tmp_path, ideal):
+    mode = ["--ideal"] if ideal else []
+    done = run_sim(EA, *mode, "--duration", 4, "--seed", 3, "--no-trace", "--out", tmp_path, "--quiet")
+    assert done.returncode == 0, done.stderr
+    assert not (tmp_path / "trace.csv").exists()
+    result = nsnt.run(EA, ideal=ideal, duration=4, seed=3, trace=False)
+    assert result.trace is None and result.trace_csv is None
+    cli_summary = json.loads((tmp_path / "summary.json").read_text())
+    assert without_wall_clock(result.summary) == without_wall_clock(cli_summary)
+    # The trace changes nothing in the run: the same summary with it.
+    traced = nsnt.run(EA, ideal=ideal, duration=4, seed=3)
+    assert without_wall_clock(traced.summary) == without_wall_clock(result.summary)
+    assert len(traced.trace["t"]) == result.summary["periods"]
+
+
+def test_summary_only_run_has_no_trace_csv():
+    with pytest.raises(nsnt.ScenarioError, match="^trace_csv: "):
+        nsnt.run(EA, duration=1, trace=False, trace_csv=True)
+
+
+def test_runs_in_threads_are_the_runs_one_after_another():
+    # The SIL's host HAL is one per process: runs started from several threads
+    # must not share it mid-run, or they read each other's sensors.
+    seeds = range(1, 7)
+    alone = {seed: nsnt.run(EA, duration=2, seed=seed, trace=False).summary for seed in seeds}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=3) as pool:
+        together = dict(zip(seeds, pool.map(lambda seed: nsnt.run(EA, duration=2, seed=seed, trace=False).summary,
+                                            seeds)))
+    for seed in seeds:
+        assert without_wall_clock(together[seed]) == without_wall_clock(alone[seed]), seed
 
 
 # A scenario file with one fault, and what it breaks.
