@@ -225,29 +225,22 @@ py::dict run_request(const RunRequest &request)
     options.mode = request.ideal ? Mode::ideal : Mode::realistic;
 
     // As nsnt-sim (cli.cpp): the settings, the text, then the parse of the text with them.
-    std::vector<detail::Setting> settings;
-    for (const std::string &argument : request.settings) {
-        detail::Setting setting;
-        std::string problem;
-        if (!detail::parse_setting(argument, setting, problem)) {
-            throw BadInput(problem);
-        }
-        settings.push_back(setting);
-    }
     const std::string file = request.from_text ? request.text_name : request.scenario;
-    std::string text = request.from_text ? request.scenario : std::string();
-    ScenarioError read_error;
-    if (!request.from_text && !detail::read_scenario_text(file, text, read_error)) {
-        throw BadInput(read_error.str());
+    const detail::ResolvedScenario resolved = detail::resolve_scenario(
+        request.settings, file,
+        [&request, &file](std::string &text, ScenarioError &error) {
+            if (request.from_text) {
+                text = request.scenario;
+                return true;
+            }
+            return detail::read_scenario_text(file, text, error);
+        },
+        parse_options);
+    if (!resolved.scenario) {
+        throw BadInput(resolved.error);
     }
-    detail::ResolvedTree tree;
-    const ParseResult parsed = detail::parse_scenario_with(text, file, parse_options, settings, tree);
-    if (!parsed.ok()) {
-        throw BadInput(parsed.error.str());
-    }
-    const std::string resolved = detail::resolved_yaml(tree.root);
-    const Provenance provenance{detail::kResolvedName, detail::sha256_hex(resolved)};
-    const Scenario &scenario = *parsed.scenario;
+    const Provenance &provenance = resolved.provenance;
+    const Scenario &scenario = *resolved.scenario;
 
     // Without the trace no observer is installed at all, as nsnt-sim --no-trace: the run builds no record.
     std::optional<ColumnCollector> columns;
@@ -281,7 +274,7 @@ py::dict run_request(const RunRequest &request)
 
     py::dict out;
     out["summary_json"] = summary_json(scenario, result, &provenance);
-    out["scenario_yaml"] = resolved;
+    out["scenario_yaml"] = resolved.yaml;
     py::list names;
     if (columns) {
         const std::string header = trace_header(scenario.vehicle.size(), !request.ideal);

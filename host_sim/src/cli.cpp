@@ -317,37 +317,24 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
         return kExitBadInput;
     }
 
-    std::vector<detail::Setting> settings;
-    for (const std::string &argument : args.settings) {
-        detail::Setting setting;
-        std::string problem;
-        if (!detail::parse_setting(argument, setting, problem)) {
-            err << "nsnt-sim: " << problem << "\n";
-            return kExitBadInput;
-        }
-        settings.push_back(setting);
-    }
     const bool from_stdin = args.scenario == "-";
     const std::string file = from_stdin ? kStdinName : args.scenario;
-    std::string text;
-    ScenarioError read_error;
-    if (!(from_stdin ? detail::read_stream_text(std::cin, file, text, read_error)
-                     : detail::read_scenario_text(file, text, read_error))) {
-        err << "nsnt-sim: " << read_error.str() << "\n";
-        return kExitBadInput;
-    }
     ParseOptions parse_options;
     parse_options.duration_override_s = args.duration_s;
     parse_options.seed_override = args.seed;
-    detail::ResolvedTree tree;
-    const ParseResult parsed = detail::parse_scenario_with(text, file, parse_options, settings, tree);
-    if (!parsed.ok()) {
-        err << "nsnt-sim: " << parsed.error.str() << "\n";
+    const detail::ResolvedScenario resolved = detail::resolve_scenario(
+        args.settings, file,
+        [&](std::string &text, ScenarioError &error) {
+            return from_stdin ? detail::read_stream_text(std::cin, file, text, error)
+                              : detail::read_scenario_text(file, text, error);
+        },
+        parse_options);
+    if (!resolved.scenario) {
+        err << "nsnt-sim: " << resolved.error << "\n";
         return kExitBadInput;
     }
-    const Scenario &scenario = *parsed.scenario;
-    const std::string resolved = detail::resolved_yaml(tree.root);
-    const Provenance provenance{detail::kResolvedName, detail::sha256_hex(resolved)};
+    const Scenario &scenario = *resolved.scenario;
+    const Provenance &provenance = resolved.provenance;
     if (!args.quiet) {
         for (const std::string &w : scenario.warnings) {
             err << "nsnt-sim: warning: " << scenario.file << ": " << w << "\n";
@@ -367,7 +354,7 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
         trace_path = args.out_dir + "/trace.csv";
         summary_path = args.out_dir + "/summary.json";
         std::string error;
-        if (!write_text_file(args.out_dir + "/" + detail::kResolvedName, resolved, error)) {
+        if (!write_text_file(args.out_dir + "/" + detail::kResolvedName, resolved.yaml, error)) {
             err << "nsnt-sim: " << error << "\n";
             return kExitIoError;
         }

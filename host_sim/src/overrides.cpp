@@ -262,4 +262,33 @@ std::string sha256_hex(const std::string &bytes) {
     return hex;
 }
 
+ResolvedScenario resolve_scenario(const std::vector<std::string> &set_arguments, const std::string &file,
+                                  const ReadScenarioText &read, const ParseOptions &options) {
+    ResolvedScenario out;
+    std::vector<Setting> settings;
+    for (const std::string &argument : set_arguments) {
+        Setting setting;
+        if (!parse_setting(argument, setting, out.error)) {
+            return out;
+        }
+        settings.push_back(setting);
+    }
+    std::string text;
+    ScenarioError error;
+    if (!read(text, error)) {
+        out.error = error.str();
+        return out;
+    }
+    ResolvedTree tree;
+    ParseResult parsed = parse_scenario_with(text, file, options, settings, tree);
+    if (!parsed.ok()) {
+        out.error = parsed.error.str();
+        return out;
+    }
+    out.scenario = std::move(parsed.scenario);
+    out.yaml = resolved_yaml(tree.root);
+    out.provenance = Provenance{kResolvedName, sha256_hex(out.yaml)};
+    return out;
+}
+
 } // namespace nsnt::sim::detail

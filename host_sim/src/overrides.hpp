@@ -3,11 +3,14 @@
 // YAML text, and its SHA-256. Internal to nsnt_sim.
 #pragma once
 
+#include "nsnt/sim/io/summary.hpp"
 #include "nsnt/sim/scenario.hpp"
 
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,5 +70,23 @@ bool read_stream_text(std::istream &in, const std::string &file, std::string &te
 // with errors in what a --set supplied attributed to it.
 ParseResult parse_scenario_with(const std::string &yaml_text, const std::string &file, const ParseOptions &options,
                                 const std::vector<Setting> &settings, ResolvedTree &tree);
+
+// A run's scenario as nsnt-sim and nsnt.run resolve it: the text, the --set
+// arguments applied in order, the parse.
+struct ResolvedScenario {
+    std::optional<Scenario> scenario; // the scenario, when it resolved
+    std::string yaml;                 // the resolved tree (resolved_yaml), --out DIR's kResolvedName
+    Provenance provenance;            // kResolvedName and the SHA-256 of yaml
+    std::string error;                // else the first problem, as nsnt-sim prints it after "nsnt-sim: "
+};
+
+// Fills text with the scenario's bytes and returns true; else sets error.
+using ReadScenarioText = std::function<bool(std::string &text, ScenarioError &error)>;
+
+// Returns the scenario that read gives (file names it in messages) after
+// set_arguments ("KEY=VALUE" each), judged as the scenario file is: a
+// malformed argument first, then the text, then the parse with options.
+ResolvedScenario resolve_scenario(const std::vector<std::string> &set_arguments, const std::string &file,
+                                  const ReadScenarioText &read, const ParseOptions &options);
 
 } // namespace nsnt::sim::detail
