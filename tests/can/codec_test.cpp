@@ -47,6 +47,22 @@ std::set<int64_t> groups(const nsnt_can_message_t &m)
     return g;
 }
 
+// Calls check(m, g, v) with 50 random in-range value sets v of every
+// message m and group g (seeded: the same sets every run).
+template <class Check>
+void for_random_values_of_every_group(unsigned seed, Check check)
+{
+    std::mt19937 rng(seed);
+    for (uint16_t mi = 0; mi < NSNT_CAN_MESSAGE_COUNT; ++mi) {
+        const nsnt_can_message_t &m = nsnt_can_messages[mi];
+        for (int64_t g : groups(m)) {
+            for (int rep = 0; rep < 50; ++rep) {
+                check(m, g, random_values(mi, g, rng));
+            }
+        }
+    }
+}
+
 nsnt_can_frame_t encoded(uint16_t mi, uint16_t counter = 1)
 {
     std::mt19937 rng(7u + mi);
@@ -100,6 +116,84 @@ TEST(CanCodec, CrcIsSaeJ1850OnTheStandardCheckString)
     EXPECT_EQ(0x4Bu, nsnt_can_crc8_update(0xFFu, bytes, 9u) ^ 0xFFu);
 }
 
+// The CRC-8 register after one byte b from crc, by the definition: eight
+// shifts, the polynomial 0x1D fed back at each set top bit.
+uint16_t crc8_bitwise(uint16_t crc, uint16_t b)
+{
+    uint16_t c = static_cast<uint16_t>((crc ^ b) & 0xFFu);
+    for (int k = 0; k < 8; ++k) {
+        c = static_cast<uint16_t>(((c & 0x80u) != 0u ? (c << 1) ^ 0x1Du : c << 1) & 0xFFu);
+    }
+    return c;
+}
+
+TEST(CanCodec, CrcOfEveryByteFromEveryRegisterIsTheBitwiseDefinition)
+{
+    for (uint16_t crc = 0; crc < 256u; ++crc) {
+        for (uint16_t b = 0; b < 256u; ++b) {
+            ASSERT_EQ(crc8_bitwise(crc, b), nsnt_can_crc8_update(crc, &b, 1u)) << "crc " << crc << " byte " << b;
+        }
+    }
+    std::mt19937 rng(5u);
+    std::uniform_int_distribution<int> byte(0, 255);
+    for (int rep = 0; rep < 200; ++rep) {
+        uint16_t bytes[9];
+        uint16_t want = 0xFFu;
+        for (uint16_t &b : bytes) {
+            b = static_cast<uint16_t>(byte(rng));
+            want = crc8_bitwise(want, b);
+        }
+        EXPECT_EQ(want, nsnt_can_crc8_update(0xFFu, bytes, 9u));
+    }
+}
+
+// Returns bits start..start+length-1 of f, one bit at a time (little-endian).
+uint32_t read_raw_bits(const nsnt_can_frame_t &f, const nsnt_can_signal_t &s)
+{
+    uint32_t v = 0u;
+    for (uint16_t i = 0; i < s.length; ++i) {
+        const uint16_t bit = static_cast<uint16_t>(s.start_bit + i);
+        v |= ((static_cast<uint32_t>(f.data[bit / 8u]) >> (bit % 8u)) & 1u) << i;
+    }
+    return v;
+}
+
+// Returns the two's complement pattern of raw in s.length bits.
+uint32_t pattern_of(const nsnt_can_signal_t &s, int64_t raw)
+{
+    return static_cast<uint32_t>(static_cast<uint64_t>(raw) & ((uint64_t{1} << s.length) - 1u));
+}
+
+TEST(CanCodec, EverySignalSitsAtItsBitsReadOrWrittenOneBitAtATime)
+{
+    // Encode against a bit-by-bit reader, decode against a bit-by-bit writer
+    // (set_raw_bits), every message and group, random in-range values.
+    for_random_values_of_every_group(11u, [](const nsnt_can_message_t &m, int64_t g, const nsnt_can_values_t &v) {
+        nsnt_can_frame_t f{};
+        ASSERT_EQ(NSNT_CAN_OK, nsnt_can_encode(&v, &f).error) << m.name;
+        nsnt_can_frame_t written{};
+        written.id = m.id;
+        written.dlc = m.dlc;
+        for (uint16_t i = 1; i < m.n_signals; ++i) {
+            const nsnt_can_signal_t &s = m.signals[i];
+            if (s.mux_value == NSNT_CAN_MUX_ALWAYS || s.mux_value == g) {
+                EXPECT_EQ(pattern_of(s, v.raw[i]), read_raw_bits(f, s)) << m.name << "." << s.name;
+                set_raw_bits(written, s, pattern_of(s, v.raw[i]));
+            }
+        }
+        EXPECT_EQ(0, std::memcmp(f.data, written.data, sizeof f.data)) << m.name;
+        nsnt_can_rx_state_t st;
+        nsnt_can_rx_state_init(&st);
+        nsnt_can_values_t out{};
+        ASSERT_EQ(NSNT_CAN_OK, nsnt_can_decode(&written, &st, &out).error) << m.name;
+        for (uint16_t i = 1; i < m.n_signals; ++i) {
+            if (((out.present >> i) & 1u) != 0u) {
+                EXPECT_EQ(v.raw[i], out.raw[i]) << m.name << "." << m.signals[i].name;
+            }
+        }
+    });
+}
+
 TEST(CanCodec, TableHoldsTheFixedHeaderAndDistinctIdentifiers)
 {
     std::set<uint32_t> ids;
@@ -120,35 +214,28 @@ TEST(CanCodec, TableHoldsTheFixedHeaderAndDistinctIdentifiers)
 
 TEST(CanCodec, EveryMessageAndGroupRoundTrips)
 {
-    std::mt19937 rng(1u);
-    for (uint16_t mi = 0; mi < NSNT_CAN_MESSAGE_COUNT; ++mi) {
-        const nsnt_can_message_t &m = nsnt_can_messages[mi];
-        for (int64_t g : groups(m)) {
-            for (int rep = 0; rep < 50; ++rep) {
-                const nsnt_can_values_t v = random_values(mi, g, rng);
-                nsnt_can_frame_t f{};
-                ASSERT_EQ(NSNT_CAN_OK, nsnt_can_encode(&v, &f).error) << m.name;
-                EXPECT_EQ(m.id, f.id);
-                EXPECT_EQ(8u, f.dlc);
-                for (uint16_t c : f.data) {
-                    EXPECT_LE(c, 255u);
-                }
-                nsnt_can_rx_state_t st;
-                nsnt_can_rx_state_init(&st);
-                nsnt_can_values_t out = sentinel();
-                ASSERT_EQ(NSNT_CAN_OK, nsnt_can_decode(&f, &st, &out).error) << m.name;
-                EXPECT_EQ(mi, out.message);
-                for (uint16_t i = 1; i < m.n_signals; ++i) {
-                    const bool present = m.signals[i].mux_value == NSNT_CAN_MUX_ALWAYS || m.signals[i].mux_value == g;
-                    EXPECT_EQ(present, ((out.present >> i) & 1u) != 0u) << m.name << "." << m.signals[i].name;
-                    if (present) {
-                        EXPECT_EQ(v.raw[i], out.raw[i]) << m.name << "." << m.signals[i].name;
-                    }
-                }
-                EXPECT_EQ(static_cast<int64_t>(f.data[0]), out.raw[NSNT_CAN_SIG_CRC]);
+    for_random_values_of_every_group(1u, [](const nsnt_can_message_t &m, int64_t g, const nsnt_can_values_t &v) {
+        nsnt_can_frame_t f{};
+        ASSERT_EQ(NSNT_CAN_OK, nsnt_can_encode(&v, &f).error) << m.name;
+        EXPECT_EQ(m.id, f.id);
+        EXPECT_EQ(8u, f.dlc);
+        for (uint16_t c : f.data) {
+            EXPECT_LE(c, 255u);
+        }
+        nsnt_can_rx_state_t st;
+        nsnt_can_rx_state_init(&st);
+        nsnt_can_values_t out = sentinel();
+        ASSERT_EQ(NSNT_CAN_OK, nsnt_can_decode(&f, &st, &out).error) << m.name;
+        EXPECT_EQ(v.message, out.message);
+        for (uint16_t i = 1; i < m.n_signals; ++i) {
+            const bool present = m.signals[i].mux_value == NSNT_CAN_MUX_ALWAYS || m.signals[i].mux_value == g;
+            EXPECT_EQ(present, ((out.present >> i) & 1u) != 0u) << m.name << "." << m.signals[i].name;
+            if (present) {
+                EXPECT_EQ(v.raw[i], out.raw[i]) << m.name << "." << m.signals[i].name;
             }
         }
-    }
+        EXPECT_EQ(static_cast<int64_t>(f.data[0]), out.raw[NSNT_CAN_SIG_CRC]);
+    });
 }
 
 TEST(CanCodec, ExtremesOfEverySignalRoundTrip)

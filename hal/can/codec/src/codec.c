@@ -7,7 +7,6 @@
 
 #include "nsnt/mathf.h"
 
-#define CRC8_POLY  0x1Du
 #define CRC8_INIT  0xFFu
 #define CRC8_XOR   0xFFu
 #define BYTE_BITS  8u
@@ -41,17 +40,31 @@ void nsnt_can_rx_state_init(nsnt_can_rx_state_t *state)
 
 uint16_t nsnt_can_crc8_update(uint16_t crc, const uint16_t *bytes, uint16_t n)
 {
+    /* Entry i: the CRC-8 register (polynomial 0x1D, most significant bit first)
+     * after the eight bits of i, from zero. One look-up per byte gives the
+     * register the eight shifts of the bitwise definition give; 256 words of
+     * const data (flash on the C28x). The codec test checks every entry
+     * against the bitwise definition. */
+    static const uint16_t crc8_table[256] = {
+        0x00u, 0x1Du, 0x3Au, 0x27u, 0x74u, 0x69u, 0x4Eu, 0x53u, 0xE8u, 0xF5u, 0xD2u, 0xCFu, 0x9Cu, 0x81u, 0xA6u, 0xBBu,
+        0xCDu, 0xD0u, 0xF7u, 0xEAu, 0xB9u, 0xA4u, 0x83u, 0x9Eu, 0x25u, 0x38u, 0x1Fu, 0x02u, 0x51u, 0x4Cu, 0x6Bu, 0x76u,
+        0x87u, 0x9Au, 0xBDu, 0xA0u, 0xF3u, 0xEEu, 0xC9u, 0xD4u, 0x6Fu, 0x72u, 0x55u, 0x48u, 0x1Bu, 0x06u, 0x21u, 0x3Cu,
+        0x4Au, 0x57u, 0x70u, 0x6Du, 0x3Eu, 0x23u, 0x04u, 0x19u, 0xA2u, 0xBFu, 0x98u, 0x85u, 0xD6u, 0xCBu, 0xECu, 0xF1u,
+        0x13u, 0x0Eu, 0x29u, 0x34u, 0x67u, 0x7Au, 0x5Du, 0x40u, 0xFBu, 0xE6u, 0xC1u, 0xDCu, 0x8Fu, 0x92u, 0xB5u, 0xA8u,
+        0xDEu, 0xC3u, 0xE4u, 0xF9u, 0xAAu, 0xB7u, 0x90u, 0x8Du, 0x36u, 0x2Bu, 0x0Cu, 0x11u, 0x42u, 0x5Fu, 0x78u, 0x65u,
+        0x94u, 0x89u, 0xAEu, 0xB3u, 0xE0u, 0xFDu, 0xDAu, 0xC7u, 0x7Cu, 0x61u, 0x46u, 0x5Bu, 0x08u, 0x15u, 0x32u, 0x2Fu,
+        0x59u, 0x44u, 0x63u, 0x7Eu, 0x2Du, 0x30u, 0x17u, 0x0Au, 0xB1u, 0xACu, 0x8Bu, 0x96u, 0xC5u, 0xD8u, 0xFFu, 0xE2u,
+        0x26u, 0x3Bu, 0x1Cu, 0x01u, 0x52u, 0x4Fu, 0x68u, 0x75u, 0xCEu, 0xD3u, 0xF4u, 0xE9u, 0xBAu, 0xA7u, 0x80u, 0x9Du,
+        0xEBu, 0xF6u, 0xD1u, 0xCCu, 0x9Fu, 0x82u, 0xA5u, 0xB8u, 0x03u, 0x1Eu, 0x39u, 0x24u, 0x77u, 0x6Au, 0x4Du, 0x50u,
+        0xA1u, 0xBCu, 0x9Bu, 0x86u, 0xD5u, 0xC8u, 0xEFu, 0xF2u, 0x49u, 0x54u, 0x73u, 0x6Eu, 0x3Du, 0x20u, 0x07u, 0x1Au,
+        0x6Cu, 0x71u, 0x56u, 0x4Bu, 0x18u, 0x05u, 0x22u, 0x3Fu, 0x84u, 0x99u, 0xBEu, 0xA3u, 0xF0u, 0xEDu, 0xCAu, 0xD7u,
+        0x35u, 0x28u, 0x0Fu, 0x12u, 0x41u, 0x5Cu, 0x7Bu, 0x66u, 0xDDu, 0xC0u, 0xE7u, 0xFAu, 0xA9u, 0xB4u, 0x93u, 0x8Eu,
+        0xF8u, 0xE5u, 0xC2u, 0xDFu, 0x8Cu, 0x91u, 0xB6u, 0xABu, 0x10u, 0x0Du, 0x2Au, 0x37u, 0x64u, 0x79u, 0x5Eu, 0x43u,
+        0xB2u, 0xAFu, 0x88u, 0x95u, 0xC6u, 0xDBu, 0xFCu, 0xE1u, 0x5Au, 0x47u, 0x60u, 0x7Du, 0x2Eu, 0x33u, 0x14u, 0x09u,
+        0x7Fu, 0x62u, 0x45u, 0x58u, 0x0Bu, 0x16u, 0x31u, 0x2Cu, 0x97u, 0x8Au, 0xADu, 0xB0u, 0xE3u, 0xFEu, 0xD9u, 0xC4u};
     uint16_t i;
-    uint16_t b;
     for (i = 0u; i < n; ++i) {
-        crc = (uint16_t)((crc ^ bytes[i]) & NSNT_CAN_BYTE_MAX);
-        for (b = 0u; b < BYTE_BITS; ++b) {
-            if ((crc & 0x80u) != 0u) {
-                crc = (uint16_t)((((uint32_t)crc << 1) ^ CRC8_POLY) & NSNT_CAN_BYTE_MAX);
-            } else {
-                crc = (uint16_t)(((uint32_t)crc << 1) & NSNT_CAN_BYTE_MAX);
-            }
-        }
+        crc = crc8_table[(crc ^ bytes[i]) & NSNT_CAN_BYTE_MAX];
     }
     return crc;
 }
@@ -78,32 +91,48 @@ int16_t nsnt_can_message_index(uint32_t id)
     return -1;
 }
 
-/* Returns the bit pattern of a signal (bits start..start+length-1, little-endian). */
+/* Returns how many of the left bits from frame bit `bit` on lie in its cell. */
+static uint16_t bits_in_cell(uint16_t bit, uint16_t left)
+{
+    const uint16_t room = (uint16_t)(BYTE_BITS - (bit % BYTE_BITS));
+    return (room < left) ? room : left;
+}
+
+/* Returns the bit pattern of a signal (bits start..start+length-1,
+ * little-endian), a cell's share at a time. */
 static uint32_t get_bits(const uint16_t data[NSNT_CAN_MAX_DLC], uint16_t start, uint16_t length)
 {
     uint32_t v = 0u;
-    uint16_t i;
-    for (i = 0u; i < length; ++i) {
-        uint16_t bit = (uint16_t)(start + i);
-        if ((((uint32_t)data[bit / BYTE_BITS] >> (bit % BYTE_BITS)) & 1u) != 0u) {
-            v |= (uint32_t)1u << i;
-        }
+    uint16_t done = 0u; /* bits of v filled */
+    while (done < length) {
+        const uint16_t bit = (uint16_t)(start + done);
+        const uint16_t shift = (uint16_t)(bit % BYTE_BITS);
+        const uint16_t take = bits_in_cell(bit, (uint16_t)(length - done));
+        const uint32_t low = ((uint32_t)1u << take) - 1u; /* take ones */
+        const uint32_t cell = (uint32_t)data[bit / BYTE_BITS] >> shift;
+        const uint32_t chunk = cell & low;
+        v |= chunk << done;
+        done = (uint16_t)(done + take);
     }
     return v;
 }
 
-/* Writes the low length bits of v at bits start.. of data. */
+/* Writes the low length bits of v at bits start.. of data, a cell's share at
+ * a time; the other bits of each cell keep their values. */
 static void put_bits(uint16_t data[NSNT_CAN_MAX_DLC], uint16_t start, uint16_t length, uint32_t v)
 {
-    uint16_t i;
-    for (i = 0u; i < length; ++i) {
-        uint16_t bit = (uint16_t)(start + i);
-        uint16_t mask = (uint16_t)(1u << (bit % BYTE_BITS));
-        if (((v >> i) & 1u) != 0u) {
-            data[bit / BYTE_BITS] = (uint16_t)(data[bit / BYTE_BITS] | mask);
-        } else {
-            data[bit / BYTE_BITS] = (uint16_t)(data[bit / BYTE_BITS] & (uint16_t)~mask);
-        }
+    uint16_t done = 0u; /* bits of v written */
+    while (done < length) {
+        const uint16_t bit = (uint16_t)(start + done);
+        const uint16_t shift = (uint16_t)(bit % BYTE_BITS);
+        const uint16_t take = bits_in_cell(bit, (uint16_t)(length - done));
+        const uint32_t low = ((uint32_t)1u << take) - 1u; /* take ones */
+        const uint32_t mask = low << shift;
+        const uint32_t part = v >> done;
+        const uint32_t chunk = (part << shift) & mask;
+        const uint32_t kept = (uint32_t)data[bit / BYTE_BITS] & ~mask;
+        data[bit / BYTE_BITS] = (uint16_t)(kept | chunk);
+        done = (uint16_t)(done + take);
     }
 }
 
