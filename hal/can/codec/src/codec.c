@@ -91,11 +91,30 @@ int16_t nsnt_can_message_index(uint32_t id)
     return -1;
 }
 
-/* Returns how many of the left bits from frame bit `bit` on lie in its cell. */
-static uint16_t bits_in_cell(uint16_t bit, uint16_t left)
+/* The share of a signal's bits that one cell holds: bits shift..shift+take-1
+ * of data[cell]; low has the take low bits set. */
+typedef struct {
+    uint16_t cell;
+    uint16_t shift;
+    uint16_t take;
+    uint32_t low;
+} cell_share_t;
+
+/* Returns the share of the cell that holds bit start+done of a signal of
+ * length bits (done < length): up to the cell's end or the signal's. */
+static cell_share_t cell_share(uint16_t start, uint16_t done, uint16_t length)
 {
-    const uint16_t room = (uint16_t)(BYTE_BITS - (bit % BYTE_BITS));
-    return (room < left) ? room : left;
+    cell_share_t c;
+    const uint16_t bit = (uint16_t)(start + done);
+    const uint16_t left = (uint16_t)(length - done);
+    c.cell = (uint16_t)(bit / BYTE_BITS);
+    c.shift = (uint16_t)(bit % BYTE_BITS);
+    c.take = (uint16_t)(BYTE_BITS - c.shift);
+    if (left < c.take) {
+        c.take = left;
+    }
+    c.low = ((uint32_t)1u << c.take) - 1u;
+    return c;
 }
 
 /* Returns the bit pattern of a signal (bits start..start+length-1,
@@ -105,14 +124,11 @@ static uint32_t get_bits(const uint16_t data[NSNT_CAN_MAX_DLC], uint16_t start, 
     uint32_t v = 0u;
     uint16_t done = 0u; /* bits of v filled */
     while (done < length) {
-        const uint16_t bit = (uint16_t)(start + done);
-        const uint16_t shift = (uint16_t)(bit % BYTE_BITS);
-        const uint16_t take = bits_in_cell(bit, (uint16_t)(length - done));
-        const uint32_t low = ((uint32_t)1u << take) - 1u; /* take ones */
-        const uint32_t cell = (uint32_t)data[bit / BYTE_BITS] >> shift;
-        const uint32_t chunk = cell & low;
+        const cell_share_t c = cell_share(start, done, length);
+        const uint32_t bits = (uint32_t)data[c.cell] >> c.shift;
+        const uint32_t chunk = bits & c.low;
         v |= chunk << done;
-        done = (uint16_t)(done + take);
+        done = (uint16_t)(done + c.take);
     }
     return v;
 }
@@ -123,16 +139,13 @@ static void put_bits(uint16_t data[NSNT_CAN_MAX_DLC], uint16_t start, uint16_t l
 {
     uint16_t done = 0u; /* bits of v written */
     while (done < length) {
-        const uint16_t bit = (uint16_t)(start + done);
-        const uint16_t shift = (uint16_t)(bit % BYTE_BITS);
-        const uint16_t take = bits_in_cell(bit, (uint16_t)(length - done));
-        const uint32_t low = ((uint32_t)1u << take) - 1u; /* take ones */
-        const uint32_t mask = low << shift;
+        const cell_share_t c = cell_share(start, done, length);
+        const uint32_t mask = c.low << c.shift;
         const uint32_t part = v >> done;
-        const uint32_t chunk = (part << shift) & mask;
-        const uint32_t kept = (uint32_t)data[bit / BYTE_BITS] & ~mask;
-        data[bit / BYTE_BITS] = (uint16_t)(kept | chunk);
-        done = (uint16_t)(done + take);
+        const uint32_t chunk = (part << c.shift) & mask;
+        const uint32_t kept = (uint32_t)data[c.cell] & ~mask;
+        data[c.cell] = (uint16_t)(kept | chunk);
+        done = (uint16_t)(done + c.take);
     }
 }
 
