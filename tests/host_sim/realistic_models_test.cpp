@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -169,6 +170,54 @@ TEST_F(WheelLoop, SaturatesAtTheSupplyAboveTheReachableSpeed) {
     const std::vector<double> down = run(5.0, 300, &down_volts);
     EXPECT_LT(down_volts.front(), 0.0);
     EXPECT_NEAR(down.back(), 5.0, 1e-3);
+}
+
+// Returns the rolling resistance at the shaft by its definition: the
+// wheel's share rr * m/2 * g * r, smoothed by tanh(wheel speed / 0.05 rad/s),
+// over efficiency * ratio; the same operations in the same order as WheelDrive.
+double rolling_load_by_definition_Nm(const DriveConfig &d, double wheel_radius_m, double motor_radps) {
+    const double rolling_Nm = d.load.rolling_resistance * 0.5 * d.load.mass_kg * 9.81 * wheel_radius_m;
+    const double at_wheel = rolling_Nm * std::tanh(motor_radps / d.gearbox.ratio / 0.05);
+    return at_wheel / (d.gearbox.efficiency * d.gearbox.ratio);
+}
+
+TEST(WheelDrive, RollingLoadIsTheTanhFormulaToTheBitAtEverySpeed) {
+    // The drive takes the saturated torque as a constant from its saturation
+    // speed on; that must be what the formula gives, to the bit, on both
+    // sides of that speed and everywhere else.
+    DriveConfig other;
+    other.gearbox.ratio = 13.7;
+    other.gearbox.efficiency = 0.81;
+    other.load.mass_kg = 31.0;
+    for (const DriveConfig &d : {DriveConfig{}, other}) {
+        const double r_m = 0.05;
+        const WheelDrive drive(d, r_m);
+        const double s0 = drive.saturation_speed_radps();
+        ASSERT_TRUE(std::isfinite(s0));
+        EXPECT_GE(std::fabs(s0 / d.gearbox.ratio / 0.05), 19.5);
+        EXPECT_LT(std::fabs(std::nextafter(s0, 0.0) / d.gearbox.ratio / 0.05), 19.5) << "the least such speed";
+        std::vector<double> speeds{0.0,   -0.0,    1e-300, s0, std::nextafter(s0, 0.0), std::nextafter(s0, 1e9),
+                                   1e300, HUGE_VAL};
+        double s = s0;
+        for (int i = 0; i < 64; ++i) {
+            speeds.push_back(s);
+            s = std::nextafter(s, 0.0);
+        }
+        std::mt19937_64 rng(9u);
+        std::uniform_real_distribution<double> near(0.0, 3.0 * s0);
+        std::uniform_real_distribution<double> wide(0.0, 1000.0);
+        for (int i = 0; i < 20000; ++i) {
+            speeds.push_back(near(rng));
+            speeds.push_back(wide(rng));
+        }
+        for (const double v : speeds) {
+            for (const double w : {v, -v}) {
+                ASSERT_EQ(rolling_load_by_definition_Nm(d, r_m, w), drive.load_torque_at_Nm(w))
+                    << "at " << w << " rad/s";
+            }
+        }
+        EXPECT_TRUE(std::isnan(drive.load_torque_at_Nm(std::nan(""))));
+    }
 }
 
 TEST(Encoders, WheelCountsAreWholeStepsOfOneCount) {

@@ -33,6 +33,13 @@ public:
     double current_A() const { return motor_.current_A(); }
     // Returns the motor.
     const Motor &motor() const { return motor_; }
+    // Returns the rolling resistance torque at the motor shaft at shaft speed
+    // motor_radps [N m]: rolling torque * tanh(wheel speed / 0.05 rad/s) /
+    // (efficiency * ratio), to the bit; what step() applies.
+    double load_torque_at_Nm(double motor_radps) const;
+    // Returns the shaft speed from which the rolling resistance is saturated
+    // (its tanh is +-1 to the last bit) [rad/s]; NaN for none.
+    double saturation_speed_radps() const { return saturation_speed_radps_; }
 
     // Longest integration sub-step [s]: a tenth of a 1 kHz tick, ~1/4 of the
     // electrical time constant and ~1/100 of the mechanical one.
@@ -41,6 +48,9 @@ public:
 private:
     // Returns the rolling resistance torque at the motor shaft for the present speed [N m].
     double load_torque_Nm() const;
+    // Returns the tanh's argument of the rolling resistance at shaft speed motor_radps:
+    // the wheel speed over the smoothing speed.
+    double rolling_argument(double motor_radps) const;
     // Returns the sub-steps step() splits dt_s into.
     static int substeps_for(double dt_s);
 
@@ -50,6 +60,12 @@ private:
     double rolling_torque_Nm_;      // rolling resistance torque at the wheel [N m]
     double efficiency_times_ratio_; // efficiency * ratio: the torque at the shaft is the wheel's over it
     Motor motor_;
+    // Where the tanh is +-1: from |shaft speed| >= saturation_speed_radps_ on
+    // (NaN: nowhere) the torque is saturated_load_Nm_ forwards and
+    // saturated_negative_load_Nm_ backwards [rad/s, N m].
+    double saturation_speed_radps_ = 0.0;
+    double saturated_load_Nm_ = 0.0;
+    double saturated_negative_load_Nm_ = 0.0;
 };
 
 // Returns the inertia one motor shaft sees: gearbox, wheel and half the
