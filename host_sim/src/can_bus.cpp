@@ -68,47 +68,47 @@ struct StuffCounter {
     constexpr int state() const { return static_cast<int>(last) * 5 + run; }
 };
 
-// For each state (StuffCounter::state()) and byte: the state after feeding the
-// byte (low 8 bits) and the stuff bits it inserted (high 8 bits). Runs of
-// equal bits cross bytes, so the state carries the last bit and the run.
-constexpr std::array<std::uint16_t, 15 * 256> kStuffByteTable = [] {
-    std::array<std::uint16_t, 15 * 256> table{};
+// The state of a stuffing count before the frame's first bit (no bit yet).
+constexpr int kNoBitState = StuffCounter{}.state();
+
+// For each state (StuffCounter::state()) and K-bit value v: the state after
+// feeding v (low 8 bits) and the stuff bits it inserted (high 8 bits). Runs
+// of equal bits cross pieces, so the state carries the last bit and the run.
+template <int K>
+constexpr std::array<std::uint16_t, 15 * (1u << K)> kStuffTable = [] {
+    std::array<std::uint16_t, 15 * (1u << K)> table{};
     for (int state = 0; state < 15; ++state) {
-        for (std::uint32_t b = 0; b < 256u; ++b) {
+        for (std::uint32_t v = 0; v < (1u << K); ++v) {
             StuffCounter c;
             c.last = static_cast<std::uint32_t>(state / 5);
             c.run = state % 5;
-            c.feed(b, 8);
-            table[static_cast<std::size_t>(state) * 256u + b] =
+            c.feed(v, K);
+            table[static_cast<std::size_t>(state) * (1u << K) + v] =
                 static_cast<std::uint16_t>(c.state() | (c.stuffed << 8));
         }
     }
     return table;
 }();
 
-// Returns the stuff bits in the bits SOF..CRC: head (19 bits), data bytes
-// data[0, n), crc (15 bits); whole bytes by kStuffByteTable.
+// Returns the stuff bits in the bits SOF..CRC: head (19 bits: 3, then two
+// bytes), data bytes data[0, n), crc (15 bits: a byte, then 7), by kStuffTable.
 int stuff_bits(std::uint32_t head, const std::uint16_t *data, int n, std::uint32_t crc) {
-    StuffCounter c;
-    c.feed(head >> 16, 3);
-    int state = c.state();
-    int stuffed = c.stuffed;
-    const auto step = [&state, &stuffed](std::uint32_t byte) {
-        const std::uint16_t entry = kStuffByteTable[static_cast<std::size_t>(state) * 256u + (byte & 0xFFu)];
+    int state = kNoBitState;
+    int stuffed = 0;
+    const auto step = [&state, &stuffed](const auto &table, std::uint32_t v) {
+        const std::uint16_t entry = table[static_cast<std::size_t>(state) * (table.size() / 15) + v];
         state = entry & 0xFF;
         stuffed += entry >> 8;
     };
-    step(head >> 8);
-    step(head);
+    step(kStuffTable<3>, (head >> 16) & 0x7u);
+    step(kStuffTable<8>, (head >> 8) & 0xFFu);
+    step(kStuffTable<8>, head & 0xFFu);
     for (int i = 0; i < n; ++i) {
-        step(data[i]);
+        step(kStuffTable<8>, data[i] & 0xFFu);
     }
-    step(crc >> 7);
-    StuffCounter tail;
-    tail.last = static_cast<std::uint32_t>(state / 5);
-    tail.run = state % 5;
-    tail.feed(crc, 7);
-    return stuffed + tail.stuffed;
+    step(kStuffTable<8>, (crc >> 7) & 0xFFu);
+    step(kStuffTable<7>, crc & 0x7Fu);
+    return stuffed;
 }
 
 std::int64_t ns_of_s(double s) {
@@ -131,7 +131,9 @@ int can_frame_bits(const nsnt_can_frame_t &f) {
     const int dlc = std::min<int>(f.dlc, NSNT_CAN_MAX_DLC);
     const std::uint32_t head = ((f.id & 0x7FFu) << 7) | static_cast<std::uint32_t>(dlc);
     // Its CRC-15 covers SOF to the last data bit: 3 bits, then whole bytes.
-    std::uint32_t crc = crc15_bits(0u, head >> 16, 3);
+    // The 3 bits as a byte with 5 leading zeros: zeros leave a zero register
+    // as it is, so the register after them is crc15_bits(0, head >> 16, 3).
+    std::uint32_t crc = crc15_byte(0u, head >> 16);
     crc = crc15_byte(crc, (head >> 8) & 0xFFu);
     crc = crc15_byte(crc, head & 0xFFu);
     for (int i = 0; i < dlc; ++i) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -57,6 +58,55 @@ TEST(CanFrameBits, AnEmptyFrameOfZerosHasItsStuffBits) {
     // and the CRC-15 of zeros is zero: 34 zeros, one stuff bit after every
     // five (6), then the 13 recessive bits of the tail: 53.
     EXPECT_EQ(can_frame_bits(frame(0x000, 0, 0)), 34 + 6 + 13);
+}
+
+// Returns the frame's length on the wire from its bits one by one: SOF,
+// identifier, RTR, IDE, r0, DLC, data and CRC-15 (can_crc15), a stuff bit
+// after every five equal bits (which starts the next run), then the 13 fixed bits.
+int frame_bits_one_by_one(const nsnt_can_frame_t &f) {
+    std::vector<int> bits{0};
+    const auto put = [&bits](std::uint32_t v, int k) {
+        for (int i = k - 1; i >= 0; --i) {
+            bits.push_back(static_cast<int>((v >> i) & 1u));
+        }
+    };
+    put(f.id, 11);
+    put(0, 3);
+    put(f.dlc, 4);
+    for (int i = 0; i < f.dlc; ++i) {
+        put(f.data[i], 8);
+    }
+    put(nsnt::sim::can_crc15(bits), 15);
+    int stuffed = 0, run = 0, last = -1;
+    for (const int b : bits) {
+        run = b == last ? run + 1 : 1;
+        last = b;
+        if (run == 5) {
+            ++stuffed;
+            last = 1 - b;
+            run = 1;
+        }
+    }
+    return static_cast<int>(bits.size()) + stuffed + 13;
+}
+
+TEST(CanFrameBits, AreTheFramesBitsCountedOneByOne) {
+    std::mt19937 rng(3u);
+    std::uniform_int_distribution<std::uint32_t> id(0, 0x7FF), byte(0, 255), dlc(0, 8);
+    std::vector<nsnt_can_frame_t> frames{frame(0x000, 0, 0), frame(0x7FF, 8, 0xFF), frame(0x000, 8, 0)};
+    for (int rep = 0; rep < 20000; ++rep) {
+        nsnt_can_frame_t f{};
+        f.id = id(rng);
+        f.dlc = static_cast<std::uint16_t>(dlc(rng));
+        for (std::uint16_t i = 0; i < f.dlc; ++i) {
+            // Runs of equal bytes half the time, so long runs of equal bits occur.
+            f.data[i] = static_cast<std::uint16_t>(rep % 2 == 0 ? byte(rng) : (rep % 4 == 1 ? 0x00u : 0xFFu));
+        }
+        frames.push_back(f);
+    }
+    for (const nsnt_can_frame_t &f : frames) {
+        ASSERT_EQ(frame_bits_one_by_one(f), can_frame_bits(f)) << "id " << f.id << " dlc " << f.dlc;
+    }
 }
 
 TEST(CanFrameBits, EightByteFramesStayWithinTheWorstCase) {
