@@ -4,6 +4,7 @@
 #   fuzz.can_decode    nsnt_can_decode, without and with a counter state
 #   fuzz.can_link      nsnt_can_link_receive, ticks and pops, telemetry built
 #   fuzz.control_task  nsnt_control_task_step on arbitrary sensor values
+#   fuzz.pil_wire      the PIL protocol's frame readers and record decoders (nsnt-sim --pil)
 # Each ctest runs its target for NSNT_FUZZ_SECONDS from the seed corpus and
 # prints libFuzzer's final statistics (executions done, new coverage). New
 # inputs go to the build tree's corpus (kept between runs), a crash to
@@ -14,7 +15,7 @@
 # files (tests/host_sim/data/bad_scenarios/) where they are; the binary
 # corpora of the others are written by nsnt-fuzz-seeds (make_seeds.cpp) into
 # tests/fuzz/corpus/<target>/ (`build-fuzz/tests/fuzz/nsnt-fuzz-seeds tests/fuzz/corpus`).
-set(fuzz_targets scenario can_decode can_link control_task)
+set(fuzz_targets scenario can_decode can_link control_task pil_wire)
 set(NSNT_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz.* ctest runs its target")
 
 if(NSNT_FUZZ_SKIP_REASON)
@@ -37,9 +38,12 @@ nsnt_fuzz_target(scenario scenario_fuzz.cpp nsnt_sim)
 nsnt_fuzz_target(can_decode can_decode_fuzz.cpp nsnt_can_codec)
 nsnt_fuzz_target(can_link can_link_fuzz.cpp nsnt_can_link)
 nsnt_fuzz_target(control_task control_task_fuzz.cpp nsnt_task nsnt_hal_host nsnt_ea_config)
+nsnt_fuzz_target(pil_wire pil_wire_fuzz.cpp nsnt_sim)
+target_include_directories(nsnt-fuzz-pil_wire PRIVATE ${PROJECT_SOURCE_DIR}/ports/arm_mps2)
 
 add_executable(nsnt-fuzz-seeds make_seeds.cpp)
-target_link_libraries(nsnt-fuzz-seeds PRIVATE nsnt_can_codec)
+target_link_libraries(nsnt-fuzz-seeds PRIVATE nsnt_can_codec nsnt_sim) # nsnt_sim: the PIL protocol
+target_include_directories(nsnt-fuzz-seeds PRIVATE ${PROJECT_SOURCE_DIR}/ports/arm_mps2)
 nsnt_host_warnings(nsnt-fuzz-seeds)
 
 set(seeds_scenario ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/tests/host_sim/data/bad_scenarios)

@@ -11,6 +11,9 @@
 //   can_link/camera_pair   a camera_pose and its camera_pose_time, then a pop
 //   control_task/*         sensor records: HAL pose, estimator with camera,
 //                          NaN joint angles (the format of control_task_fuzz.cpp)
+//   pil_wire/*             a CONFIG, READY, INPUTS and OUTPUTS payload of three
+//                          trailers behind the selector byte of pil_wire_fuzz.cpp,
+//                          and a whole CONFIG frame
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -19,6 +22,7 @@
 
 #include "fuzz_frames.hpp"
 #include "fuzz_records.hpp"
+#include "pil_wire.h"
 
 namespace {
 
@@ -152,10 +156,67 @@ Bytes task_input(bool estimator, uint32_t flags, int periods, uint8_t reading_by
 
 } // namespace
 
+// Returns the selector byte of pil_wire_fuzz.cpp (record: 1 CONFIG, 2 READY,
+// 3 INPUTS, 4 OUTPUTS; 0 a whole frame) then what encode writes: the payload,
+// or with whole the sealed frame of type.
+template <typename Encode>
+Bytes pil_seed(uint32_t selector, Encode encode, bool whole, pil_frame_type_t type)
+{
+    Bytes frame(PIL_WIRE_MAX_FRAME);
+    pil_writer_t w = pil_payload_writer(frame.data(), static_cast<uint32_t>(frame.size()));
+    encode(&w);
+    Bytes seed{static_cast<uint8_t>(selector)};
+    if (whole) {
+        const uint32_t n = pil_frame_seal(&w, type, 1u);
+        seed.insert(seed.end(), frame.begin(), frame.begin() + n);
+    } else {
+        seed.insert(seed.end(), w.bytes, w.bytes + w.length);
+    }
+    return seed;
+}
+
+// Writes the pil_wire seeds into dir; returns false on a failed write.
+bool write_pil_seeds(const std::string &dir)
+{
+    // Selectors whose trailer limit (1 + (selector >> 3) % NSNT_MAX_TRAILERS) admits three.
+    constexpr uint32_t kConfig = 1u + 5u * 4u, kInputs = 3u + 5u * 8u, kOutputs = 4u + 5u * 8u;
+    pil_config_t config{};
+    config.controller.model.n_trailers = 3u;
+    config.controller.reference.kind = NSNT_REF_LISSAJOUS;
+    config.core = NSNT_CORE_FLOAT;
+    pil_ready_t ready{};
+    ready.max_trailers = NSNT_MAX_TRAILERS;
+    pil_inputs_t inputs{};
+    inputs.n_beta = 3u;
+    inputs.valid = PIL_VALID_JOINTS | PIL_VALID_POSE | PIL_VALID_WHEELS;
+    pil_outputs_t outputs{};
+    outputs.telemetry.n_trailers = 3u;
+    const auto config_of = [&config](pil_writer_t *w) {
+        pil_encode_config(w, &config);
+    };
+    bool ok = write(dir, "config_n3", pil_seed(kConfig, config_of, false, PIL_FRAME_CONFIG));
+    ok = write(dir, "config_n3_frame", pil_seed(0u, config_of, true, PIL_FRAME_CONFIG)) && ok;
+    ok = write(dir, "ready",
+               pil_seed(
+                   2u, [&ready](pil_writer_t *w) { pil_encode_ready(w, &ready); }, false, PIL_FRAME_READY)) &&
+         ok;
+    ok = write(dir, "inputs_n3",
+               pil_seed(
+                   kInputs, [&inputs](pil_writer_t *w) { pil_encode_inputs(w, &inputs); }, false, PIL_FRAME_INPUTS)) &&
+         ok;
+    ok = write(dir, "outputs_n3",
+               pil_seed(
+                   kOutputs, [&outputs](pil_writer_t *w) { pil_encode_outputs(w, &outputs); }, false,
+                   PIL_FRAME_OUTPUTS)) &&
+         ok;
+    return ok;
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 2) {
-        std::fprintf(stderr, "usage: nsnt-fuzz-seeds CORPUS_DIR (its can_decode/, can_link/, control_task/ exist)\n");
+        std::fprintf(
+            stderr, "usage: nsnt-fuzz-seeds CORPUS_DIR (its can_decode/, can_link/, control_task/, pil_wire/ exist)\n");
         return 2;
     }
     const std::string root = argv[1];
@@ -197,5 +258,6 @@ int main(int argc, char **argv)
     ok =
         write(root + "/control_task", "nan_joints", task_input(true, valid | kTaskCamera | kTaskAnyFloat, 20, 0xFFu)) &&
         ok;
+    ok = write_pil_seeds(root + "/pil_wire") && ok;
     return ok ? 0 : 1;
 }
