@@ -39,9 +39,11 @@ constexpr const char *kDescription =
     "N-trailer vehicle and reports how well the last trailer tracks its reference.";
 
 // Last in --help.
-constexpr const char *kExitStatus = "exit status: 0 the run completed (see the verdict), 1 the outputs could not be\n"
-                                    "written, 2 bad arguments or a bad scenario (the message names the culprit);\n"
-                                    "with --pil also 1 when the link to the target failed during the run.";
+constexpr const char *kExitStatus =
+    "exit status: 0 the run completed (see the verdict), 1 the outputs could not be\n"
+    "written (or, with --pil, the link to the target failed during the run), 2 bad\n"
+    "arguments or a bad scenario (the message names the culprit), 3 with --fail-on: the\n"
+    "run completed with that verdict or a worse one.";
 
 struct Args {
     std::string scenario;
@@ -61,6 +63,7 @@ struct Args {
     std::string pil;                    // --pil TARGET ("" in this process)
     std::string pil_image;              // --pil-image
     std::string pil_plugin;             // --pil-plugin
+    std::optional<Verdict> fail_on;     // --fail-on: exit 3 at this verdict or a worse one
 };
 
 // The name messages and summary.json give a scenario read from stdin ("-").
@@ -179,6 +182,20 @@ void add_options(CLI::App &app, Args &args) {
                    "with --pil: QEMU's instruction-count plugin (default: the build's\n"
                    "libnsnt_insn_count.so); none counts no instructions")
         ->type_name("SO");
+    app.add_option_function<std::string>(
+           "--fail-on",
+           [&args](const std::string &text) {
+               if (text == "poor") {
+                   args.fail_on = Verdict::poor;
+               } else if (text == "bounded") {
+                   args.fail_on = Verdict::bounded;
+               } else {
+                   throw CLI::ValidationError("--fail-on", "must be poor or bounded, not \"" + text + "\"");
+               }
+           },
+           "exit with status 3 when the verdict is poor (poor), or bounded or poor\n"
+           "(bounded); for scripts and CI")
+        ->type_name("poor|bounded");
     detail::options_at_most_once(app);
     set->multi_option_policy(CLI::MultiOptionPolicy::TakeAll); // each --set is one more edit
     app.footer(kExitStatus);
@@ -447,6 +464,12 @@ int cli_main(int argc, const char *const *argv, std::ostream &out, std::ostream 
     if (!result.pil.error.empty()) {
         err << "nsnt-sim: " << result.pil.error << "\n";
         return kExitIoError;
+    }
+    // Verdicts are ordered converged < bounded < poor.
+    if (args.fail_on && result.metrics.verdict >= *args.fail_on) {
+        err << "nsnt-sim: --fail-on " << verdict_name(*args.fail_on) << ": the verdict is "
+            << verdict_name(result.metrics.verdict) << " (" << result.metrics.verdict_reason << ")\n";
+        return kExitVerdict;
     }
     return kExitOk;
 }

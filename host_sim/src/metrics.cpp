@@ -19,8 +19,10 @@ const char *verdict_name(Verdict verdict) {
     return "poor";
 }
 
-MetricsAccumulator::MetricsAccumulator(std::size_t n_trailers, double steady_from_s) {
-    m_.steady_from_s = steady_from_s;
+MetricsAccumulator::MetricsAccumulator(std::size_t n_trailers, const VerdictWindow &window) {
+    m_.steady_from_s = window.steady_from_s;
+    m_.thresholds = window.thresholds;
+    m_.tests.split_s = 0.5 * (window.steady_from_s + window.end_s);
     m_.max_abs_beta_rad.assign(n_trailers, 0.0);
 }
 
@@ -38,6 +40,19 @@ void MetricsAccumulator::add(const PeriodSample &s) {
         sum_pos2_steady_ += s.e_pos_m * s.e_pos_m;
         m_.position_max_steady_m = std::max(m_.position_max_steady_m, s.e_pos_m);
         m_.heading_max_steady_rad = std::max(m_.heading_max_steady_rad, head);
+        VerdictTests &v = m_.tests;
+        if (s.t_s < v.split_s) {
+            ++v.early_periods;
+            v.position_max_early_m = std::max(v.position_max_early_m, s.e_pos_m);
+        } else {
+            v.position_max_late_m = std::max(v.position_max_late_m, s.e_pos_m);
+        }
+        if (s.jackknife > 0 && v.first_jackknife_steady_t_s < 0.0) {
+            v.first_jackknife_steady_t_s = s.t_s;
+        }
+    }
+    if (s.faults != 0 && m_.tests.first_fault_t_s < 0.0) {
+        m_.tests.first_fault_t_s = s.t_s;
     }
     for (std::size_t i = 0; i < m_.max_abs_beta_rad.size() && i < s.n_trailers; ++i) {
         m_.max_abs_beta_rad[i] = std::max(m_.max_abs_beta_rad[i], std::fabs(s.beta_rad[i]));
@@ -58,6 +73,89 @@ void MetricsAccumulator::add(const PeriodSample &s) {
     m_.fault_bits = static_cast<std::uint16_t>(m_.fault_bits | s.faults);
 }
 
+namespace {
+
+// Returns x [m] in mm as text, three significant digits.
+std::string mm_text(double x_m) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g mm", x_m * 1e3);
+    return text;
+}
+
+// Returns t [s] as text.
+std::string s_text(double t_s) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g s", t_s);
+    return text;
+}
+
+// Evaluates the verdict's tests on the statistics of m and sets its verdict
+// and reason: the reason names the test that decided, with its numbers.
+void decide(Metrics &m) {
+    VerdictTests &v = m.tests;
+    const VerdictThresholds &th = m.thresholds;
+    v.no_fault = m.fault_periods == 0;
+    v.no_jackknife_steady = m.jackknife_steady_periods == 0;
+    v.bounded = m.steady_periods > 0 && m.position_max_steady_m < th.bounded_position_m;
+    v.position_growth_m = std::max(0.0, v.position_max_late_m - v.position_max_early_m);
+    const double late_plus_growth_m = v.position_max_late_m + v.position_growth_m;
+    v.converged = v.bounded && v.early_periods > 0 && m.steady_periods > v.early_periods &&
+                  late_plus_growth_m < th.converged_position_m;
+
+    if (m.periods == 0) {
+        m.verdict = Verdict::poor;
+        m.verdict_reason = "no control period was simulated";
+        return;
+    }
+    if (m.steady_periods == 0) {
+        m.verdict = Verdict::poor;
+        m.verdict_reason = "the steady window from steady_from = " + s_text(m.steady_from_s) + " is empty";
+        return;
+    }
+    if (!v.no_fault) {
+        char bits[16];
+        std::snprintf(bits, sizeof bits, "0x%04x", static_cast<unsigned>(m.fault_bits));
+        m.verdict = Verdict::poor;
+        m.verdict_reason = "fault at t = " + s_text(v.first_fault_t_s) + " (bits " + bits + " over the run, " +
+                           std::to_string(m.fault_periods) + " periods)";
+        return;
+    }
+    if (!v.no_jackknife_steady) {
+        m.verdict = Verdict::poor;
+        m.verdict_reason = "jackknife at t = " + s_text(v.first_jackknife_steady_t_s) +
+                           ", after steady_from = " + s_text(m.steady_from_s) + " (" +
+                           std::to_string(m.jackknife_steady_periods) + " periods in the steady window)";
+        return;
+    }
+    const std::string transient_note = m.jackknife_periods > 0 ? "; jackknife only in the transient (" +
+                                                                     std::to_string(m.jackknife_periods) + " periods)"
+                                                               : std::string();
+    const std::string steady = "steady max " + mm_text(m.position_max_steady_m);
+    if (!v.bounded) {
+        m.verdict = Verdict::poor;
+        m.verdict_reason = steady + " >= bounded " + mm_text(th.bounded_position_m) +
+                           " after steady_from = " + s_text(m.steady_from_s) + transient_note;
+        return;
+    }
+    const std::string halves = " (late half from t = " + s_text(v.split_s) + ": max " + mm_text(v.position_max_late_m) +
+                               "; early half: max " + mm_text(v.position_max_early_m) + ")";
+    if (v.converged) {
+        m.verdict = Verdict::converged;
+        m.verdict_reason = "late max + growth " + mm_text(late_plus_growth_m) + " < converged " +
+                           mm_text(th.converged_position_m) + halves + transient_note;
+        return;
+    }
+    m.verdict = Verdict::bounded;
+    const std::string not_converged =
+        v.early_periods == 0 || m.steady_periods == v.early_periods
+            ? "not converged: a half of the steady window holds no period, so no decay can be seen"
+            : "not converged: late max + growth " + mm_text(late_plus_growth_m) + " >= converged " +
+                  mm_text(th.converged_position_m) + halves;
+    m.verdict_reason = steady + " < bounded " + mm_text(th.bounded_position_m) + "; " + not_converged + transient_note;
+}
+
+} // namespace
+
 Metrics MetricsAccumulator::finish() const {
     Metrics m = m_;
     if (m.periods > 0) {
@@ -69,44 +167,7 @@ Metrics MetricsAccumulator::finish() const {
         m.position_rms_steady_m = std::sqrt(sum_pos2_steady_ / static_cast<double>(m.steady_periods));
     }
 
-    // A jackknife or a fault after the transient spoils any verdict; one
-    // during the opening manoeuvre (EA's recovery from its start offset) is
-    // reported in the reason but does not stop the run from converging.
-    char text[320];
-    const bool steady_clean = m.jackknife_steady_periods == 0 && m.fault_periods == 0;
-    char transient_note[96] = "";
-    if (m.jackknife_periods > 0 && m.jackknife_steady_periods == 0) {
-        std::snprintf(transient_note, sizeof transient_note, "; jackknife only in the transient (%ld periods)",
-                      m.jackknife_periods);
-    }
-    if (m.periods == 0) {
-        m.verdict = Verdict::poor;
-        m.verdict_reason = "no control period was simulated";
-    } else if (m.steady_periods == 0) {
-        m.verdict = Verdict::poor;
-        m.verdict_reason = "the steady window after t = " + std::to_string(m.steady_from_s) + " s is empty";
-    } else if (m.position_final_m < kConvergedPositionM && m.position_max_steady_m < kBoundedPositionM &&
-               steady_clean) {
-        m.verdict = Verdict::converged;
-        std::snprintf(text, sizeof text, "final position error %.3g mm < %.3g mm, no fault%s", m.position_final_m * 1e3,
-                      kConvergedPositionM * 1e3, transient_note);
-        m.verdict_reason = text;
-    } else if (m.position_max_steady_m < kBoundedPositionM && steady_clean) {
-        m.verdict = Verdict::bounded;
-        std::snprintf(text, sizeof text,
-                      "position error stays below %.3g mm after t = %.6g s (max %.3g mm, final %.3g mm)%s",
-                      kBoundedPositionM * 1e3, m.steady_from_s, m.position_max_steady_m * 1e3, m.position_final_m * 1e3,
-                      transient_note);
-        m.verdict_reason = text;
-    } else {
-        m.verdict = Verdict::poor;
-        std::snprintf(text, sizeof text,
-                      "position error reaches %.3g mm after t = %.6g s (bounded needs < %.3g mm)%s%s",
-                      m.position_max_steady_m * 1e3, m.steady_from_s, kBoundedPositionM * 1e3,
-                      m.jackknife_steady_periods > 0 ? "; the vehicle jackknifed after the transient" : "",
-                      m.fault_periods > 0 ? "; faults occurred" : "");
-        m.verdict_reason = text;
-    }
+    decide(m);
     return m;
 }
 

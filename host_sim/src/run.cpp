@@ -78,7 +78,7 @@ void fill_articulation(PeriodSample &s, const Plant &plant, const Twist &u0, Twi
 
 RunBook::RunBook(const Scenario &scenario, const RunOptions &options, RunResult &result)
     : scenario_(scenario), options_(options), result_(result),
-      metrics_(scenario.vehicle.size(), scenario.steady_from_s), start_(Clock::now()),
+      metrics_(scenario.vehicle.size(), verdict_window(scenario)), start_(Clock::now()),
       next_progress_s_(options.progress_interval_s) {
     if (options.keep_samples) {
         const long K = period_count(scenario);

@@ -203,4 +203,12 @@ long period_count(const Scenario &scenario) {
     return std::lround(scenario.duration_s * scenario.rate_hz);
 }
 
+VerdictWindow verdict_window(const Scenario &scenario) {
+    VerdictWindow w;
+    w.steady_from_s = scenario.steady_from_s;
+    w.end_s = scenario.duration_s;
+    w.thresholds = scenario.verdict;
+    return w;
+}
+
 } // namespace nsnt::sim

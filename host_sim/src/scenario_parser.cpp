@@ -518,7 +518,7 @@ Scenario read_scenario(const YAML::Node &root, const std::string &file, const Pa
     s.steady_from_s = std::fmin(0.5 * s.duration_s, last_sample_s);
     if (top.has("metrics")) {
         const MapReader metrics = top.child("metrics");
-        metrics.restrict({"steady_from"});
+        metrics.restrict({"steady_from", "verdict"});
         if (metrics.has("steady_from")) {
             s.steady_from_s = metrics.number("steady_from");
             if (s.steady_from_s < 0.0 || s.steady_from_s > last_sample_s) {
@@ -527,6 +527,21 @@ Scenario read_scenario(const YAML::Node &root, const std::string &file, const Pa
                             "] s (the last sample is at (K - 1) / rate_hz; a later start leaves the steady "
                             "window empty), got " +
                             g9_text(s.steady_from_s));
+            }
+        }
+        if (metrics.has("verdict")) {
+            const MapReader verdict = metrics.child("verdict");
+            verdict.restrict({"bounded_position", "converged_position"});
+            VerdictThresholds &th = s.verdict;
+            th.converged_position_m =
+                verdict.ranged_or("converged_position", th.converged_position_m, detail::kVerdictPositionM);
+            th.bounded_position_m =
+                verdict.ranged_or("bounded_position", th.bounded_position_m, detail::kVerdictPositionM);
+            if (!(th.converged_position_m < th.bounded_position_m)) {
+                const char *key = verdict.has("converged_position") ? "converged_position" : "bounded_position";
+                fail_at(file, verdict.where(key), verdict.path_of(key),
+                        "converged_position must be below bounded_position (a converged run is bounded), got " +
+                            g9_text(th.converged_position_m) + " m and " + g9_text(th.bounded_position_m) + " m");
             }
         }
     }

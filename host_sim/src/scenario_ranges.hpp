@@ -105,6 +105,10 @@ inline constexpr Range kGateGrowthMps{0.0, 100.0, "m/s"};
 // The camera-silence timeout and the stop ramp: up to an hour [s].
 inline constexpr Range kEstimatorTimeS{0.0, 3600.0, "s", true};
 
+// A verdict threshold on the position error (metrics.verdict): an error wider
+// than the workspace's half-span tells nothing about tracking [m].
+inline constexpr Range kVerdictPositionM{0.0, 1000.0, "m", true};
+
 // Returns "[lo, hi] unit" or "(lo, hi] unit" for a message.
 inline std::string range_text(const Range &range) {
     std::string text = (range.lo_open ? "(" : "[") + g9_text(range.lo) + ", " + g9_text(range.hi) + "]";

@@ -367,6 +367,23 @@ std::string summary_json(const Scenario &s, const RunResult &r, const Provenance
     j["real_time_factor"] = r.real_time_factor;
     j["verdict"] = verdict_name(m.verdict);
     j["verdict_reason"] = m.verdict_reason;
+    j["verdict_thresholds"] = {{"converged_position_m", m.thresholds.converged_position_m},
+                               {"bounded_position_m", m.thresholds.bounded_position_m}};
+    const VerdictTests &v = m.tests;
+    // The times are null when no such period occurred.
+    const auto time_or_null = [](double t_s) {
+        return t_s < 0.0 ? Json(nullptr) : Json(t_s);
+    };
+    j["verdict_tests"] = {{"no_fault", v.no_fault},
+                          {"no_jackknife_steady", v.no_jackknife_steady},
+                          {"bounded", v.bounded},
+                          {"converged", v.converged},
+                          {"split_s", v.split_s},
+                          {"position_max_early_m", v.position_max_early_m},
+                          {"position_max_late_m", v.position_max_late_m},
+                          {"position_growth_m", v.position_growth_m},
+                          {"first_fault_t_s", time_or_null(v.first_fault_t_s)},
+                          {"first_jackknife_steady_t_s", time_or_null(v.first_jackknife_steady_t_s)}};
     // Non-finite numbers become null (JSON has none). A string that is not
     // UTF-8 (the scenario path comes from the command line and may be any
     // bytes; the scenario's own strings were checked when it was read) has each

@@ -68,7 +68,7 @@ set(cli_env "NSNT_SIM=$<TARGET_FILE:nsnt-sim>" "NSNT_SOURCE_DIR=${NSNT_SOURCE_DI
             "NSNT_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli" "NSNT_PYTHON3=${NSNT_PYTHON3}")
 foreach(case help bad_args option_forms lcm_forms bad_scenarios missing_file directory special_files repeated_options
              end_of_options long_values run_out no_trace trace_every duration_override out_unwritable realistic_out seed_bytes realtime
-             set_edits set_refused stdin provenance scenario_hash)
+             set_edits set_refused stdin provenance scenario_hash fail_on)
   add_test(NAME nsnt_sim_cli.${case} COMMAND bash ${cli_script} ${case})
   # 77: a case that cannot check everything (no python3) reports itself skipped.
   set_tests_properties(nsnt_sim_cli.${case} PROPERTIES ENVIRONMENT "${cli_env}" LABELS host_sim

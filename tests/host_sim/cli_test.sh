@@ -460,6 +460,44 @@ realtime)
     elapsed_ms=$((($(date +%s%N) - start) / 1000000))
     [ "$elapsed_ms" -ge 400 ] || fail "0.5 s paced run took only $elapsed_ms ms"
     ;;
+fail_on)
+    # --fail-on: exit 3 at that verdict or a worse one, 0 otherwise; the run's
+    # outputs are written either way. EA ideal converges (docs/scenarios.md);
+    # tighter thresholds (--set) make the same run bounded, then poor.
+    eb="$NSNT_SOURCE_DIR/scenarios/EB.yaml"
+    bounded="metrics.verdict.converged_position=0.0001"
+    poor="metrics.verdict={converged_position: 0.00001, bounded_position: 0.0001}"
+    expect() { # VERDICT FAIL_ON RC ARGS...
+        local verdict=$1 fail_on=$2 want=$3
+        shift 3
+        sim "$ea" --ideal --quiet --no-trace --out "$work/$verdict-$fail_on" --fail-on "$fail_on" "$@"
+        [ "$rc" -eq "$want" ] || fail "$verdict run, --fail-on $fail_on: exited $rc, want $want: $(cat "$work/err")"
+        grep -q "\"verdict\": \"$verdict\"" "$work/$verdict-$fail_on/summary.json" ||
+            fail "$verdict run: summary.json says $(grep '"verdict"' "$work/$verdict-$fail_on/summary.json")"
+        if [ "$want" -eq 3 ]; then
+            grep -q "^nsnt-sim: --fail-on $fail_on: the verdict is $verdict (" "$work/err" ||
+                fail "$verdict run, --fail-on $fail_on: message '$(cat "$work/err")'"
+        else
+            [ ! -s "$work/err" ] || fail "$verdict run, --fail-on $fail_on: stderr '$(cat "$work/err")'"
+        fi
+    }
+    expect converged bounded 0
+    expect converged poor 0
+    expect bounded bounded 3 --set "$bounded"
+    expect bounded poor 0 --set "$bounded"
+    expect poor poor 3 --set "$poor"
+    expect poor bounded 3 --set "$poor"
+    # The shipped EB is bounded in ideal mode (its model mismatch, Sec. V).
+    sim "$eb" --ideal --quiet --fail-on bounded
+    [ "$rc" -eq 3 ] || fail "EB ideal, --fail-on bounded: exited $rc, want 3"
+    # Without --fail-on any verdict exits 0; a bad value is a bad argument.
+    sim "$eb" --ideal --quiet
+    [ "$rc" -eq 0 ] || fail "EB ideal without --fail-on: exited $rc, want 0"
+    sim "$ea" --ideal --quiet --fail-on converged
+    [ "$rc" -eq 2 ] || fail "--fail-on converged: exited $rc, want 2"
+    [ "$(cat "$work/err")" = 'nsnt-sim: --fail-on: must be poor or bounded, not "converged"' ] ||
+        fail "--fail-on converged: $(cat "$work/err")"
+    ;;
 out_unwritable)
     touch "$work/a_file"
     sim "$ea" --duration 0.1 --out "$work/a_file/sub" --quiet

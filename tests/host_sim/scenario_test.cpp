@@ -210,6 +210,53 @@ TEST(DurationOverride, ReplacesDurationAndSteadyDefault) {
     EXPECT_EQ(bad.error.line, 0);
 }
 
+TEST(VerdictKeys, DefaultsAndValuesAreRead) {
+    const auto d = parse_scenario(valid_text(), "mem.yaml");
+    ASSERT_TRUE(d.ok()) << d.error.str();
+    EXPECT_EQ(d.scenario->verdict.converged_position_m, 1e-3);
+    EXPECT_EQ(d.scenario->verdict.bounded_position_m, 10e-3);
+    const nsnt::sim::VerdictWindow w = nsnt::sim::verdict_window(*d.scenario);
+    EXPECT_EQ(w.steady_from_s, 10.0);
+    EXPECT_EQ(w.end_s, 20.0); // the duration
+    const auto r = parse_scenario(valid_text("metrics: {steady_from: 4, verdict: {converged_position: 0.004, "
+                                             "bounded_position: 0.05}}\n"),
+                                  "mem.yaml");
+    ASSERT_TRUE(r.ok()) << r.error.str();
+    EXPECT_EQ(r.scenario->verdict.converged_position_m, 0.004);
+    EXPECT_EQ(r.scenario->verdict.bounded_position_m, 0.05);
+    EXPECT_EQ(nsnt::sim::verdict_window(*r.scenario).thresholds.bounded_position_m, 0.05);
+    const auto one = parse_scenario(valid_text("metrics: {verdict: {bounded_position: 0.002}}\n"), "mem.yaml");
+    ASSERT_TRUE(one.ok()) << one.error.str();
+    EXPECT_EQ(one.scenario->verdict.converged_position_m, 1e-3) << "the other keeps its default";
+}
+
+TEST(VerdictKeys, BadValuesAreRefusedAtTheirKey) {
+    struct Case {
+        const char *metrics;
+        const char *key;
+        const char *message;
+    };
+    const Case cases[] = {
+        {"{verdict: {converged_position: 0}}", "metrics.verdict.converged_position", "must lie in (0, 1000] m, got 0"},
+        {"{verdict: {bounded_position: -0.01}}", "metrics.verdict.bounded_position",
+         "must lie in (0, 1000] m, got -0.01"},
+        {"{verdict: {converged_position: 0.02}}", "metrics.verdict.converged_position",
+         "converged_position must be below bounded_position (a converged run is bounded), got 0.02 m and 0.01 m"},
+        {"{verdict: {bounded_position: 0.001}}", "metrics.verdict.bounded_position",
+         "converged_position must be below bounded_position (a converged run is bounded), got 0.001 m and 0.001 m"},
+        {"{verdict: {converged_position: \"1 mm\"}}", "metrics.verdict.converged_position", "expected a number"},
+        {"{verdict: {converged: 0.001}}", "metrics.verdict.converged", "unknown key"},
+        {"{verdict: 0.001}", "metrics.verdict", "expected a map"},
+    };
+    for (const Case &c : cases) {
+        const auto r = parse_scenario(valid_text("metrics:\n  " + std::string(c.metrics) + "\n"), "mem.yaml");
+        ASSERT_FALSE(r.ok()) << c.metrics;
+        EXPECT_EQ(r.error.key, c.key) << c.metrics << ": " << r.error.str();
+        EXPECT_NE(r.error.message.find(c.message), std::string::npos) << c.metrics << ": " << r.error.str();
+        EXPECT_EQ(r.error.line, 9) << c.metrics << ": " << r.error.str();
+    }
+}
+
 TEST(DurationOverride, NeedsAtLeastOnePeriod) {
     // 0.004 s at 100 Hz rounds to 0 periods: a run with no samples must not "pass".
     ParseOptions o;

@@ -82,6 +82,16 @@ TEST(Json, HoldsTheRunAsItWas) {
     ASSERT_EQ(d.at("vehicle").at("trailers").size(), sc.vehicle.size());
     EXPECT_DOUBLE_EQ(d.at("vehicle").at("trailers").at(0).at("Lh").get<double>(), sc.vehicle[0].Lh_m);
     EXPECT_EQ(d.at("verdict"), nsnt::sim::verdict_name(r.metrics.verdict));
+    EXPECT_DOUBLE_EQ(d.at("verdict_thresholds").at("converged_position_m").get<double>(),
+                     sc.verdict.converged_position_m);
+    EXPECT_DOUBLE_EQ(d.at("verdict_thresholds").at("bounded_position_m").get<double>(), sc.verdict.bounded_position_m);
+    const nlohmann::json &tests = d.at("verdict_tests");
+    EXPECT_EQ(tests.at("bounded").get<bool>(), r.metrics.tests.bounded);
+    EXPECT_EQ(tests.at("converged").get<bool>(), r.metrics.tests.converged);
+    EXPECT_EQ(tests.at("no_fault").get<bool>(), r.metrics.fault_periods == 0);
+    EXPECT_DOUBLE_EQ(tests.at("position_max_late_m").get<double>(), r.metrics.tests.position_max_late_m);
+    EXPECT_DOUBLE_EQ(tests.at("split_s").get<double>(), 0.5 * (sc.steady_from_s + 2.0));
+    EXPECT_TRUE(tests.at("first_fault_t_s").is_null() == (r.metrics.fault_periods == 0));
     // The keys in the order docs/scenarios.md describes them.
     std::vector<std::string> keys;
     const nlohmann::ordered_json ordered = nlohmann::ordered_json::parse(nsnt::sim::summary_json(sc, r));
@@ -122,7 +132,9 @@ TEST(Json, HoldsTheRunAsItWas) {
                                            "wall_time_s",
                                            "real_time_factor",
                                            "verdict",
-                                           "verdict_reason"};
+                                           "verdict_reason",
+                                           "verdict_thresholds",
+                                           "verdict_tests"};
     EXPECT_EQ(keys, want);
 }
 

@@ -5,6 +5,7 @@
 
 #include "nsnt/sim/model/chain.hpp"
 #include "nsnt/sim/realistic_config.hpp"
+#include "nsnt/sim/run/metrics.hpp"
 
 extern "C" {
 #include "nsnt/controller.h"
@@ -84,6 +85,7 @@ struct Scenario {
     std::vector<double> initial_beta_rad; // beta(0) [rad], N entries
     Pose pose_offset;                     // q_N(0) - q_Nr(0) [rad, m, m]
     double steady_from_s = 0.0;           // start of the "after the transient" window [s]
+    VerdictThresholds verdict;            // metrics.verdict: the verdict's position thresholds
     RealisticConfig realistic;            // wheel drives, sensors, wheel loops, estimator (realistic mode)
     std::vector<std::string> warnings;    // assumption warnings (A2, S-P condition), kept for the summary
 };
@@ -151,5 +153,9 @@ nsnt_wheel_pi_cfg_t wheel_pi_cfg(const Scenario &scenario);
 // Returns the number of control periods K = round(duration * rate); a parsed
 // scenario has 1 <= K <= kMaxPeriods.
 long period_count(const Scenario &scenario);
+
+// Returns the steady window the verdict judges, from steady_from to the end of
+// the run (duration), with the scenario's thresholds.
+VerdictWindow verdict_window(const Scenario &scenario);
 
 } // namespace nsnt::sim
