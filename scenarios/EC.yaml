@@ -34,11 +34,17 @@ reference: {kind: lissajous, ax: 0.4, ay: 0.3, wx: 0.05, wy: 0.05, px: 1.5707963
 # beta(0) and the pose offset are the joint angles and -e_N that a run from
 # beta = 0 settles to at the ellipse's start point (read at t = 251.33 s, two
 # laps: beta = 0.3963, 0.6127, 0.7690 rad, e_N = -6.2 mrad, -2.1 mm, -1.9 mm).
-# Why so close: with L/|L^h| = 14 per trailer the J^-1 product amplifies by
-# about 1e4, so even a 1 cm / 0.02 rad offset from the rounded shape saturates
-# the wheels for a few periods and the tractor briefly reverses against the
-# trailers (a footnote-1 jackknife in the first 0.1 s). From this start the
-# error never exceeds the steady ~3 mm and no articulation jackknifes.
+# In the SIL the neighbourhood is wider. With L/|L^h| = 14 per trailer the
+# J^-1 product amplifies by about 1e4: a start 1 cm / 0.02 rad off this one
+# (--set 'initial.pose_offset={theta: 0.02, x: 0.01, y: 0.01}', --ideal)
+# saturates the wheels (s up to 8.6) in 64 periods of the first 1.5 s, and its
+# 14 mm error falls below 5 mm by t = 14 s, with no jackknife; even 10 cm
+# (x = y = 0.1) recovers, after about 1 s of jackknife in the transient. Each
+# ends on the same steady orbit (steady max 3.06 mm ideal, 3.6 mm realistic:
+# bounded). From this start the ideal run never exceeds 3.06 mm and never
+# jackknifes; the realistic one peaks at 4.2 mm and jackknifes for 5 periods
+# from t = 0.11 s (1 period from the 1 cm start; ideal mode has none, so it
+# comes with the drives and sensors; not analysed further).
 initial:
   beta: [0.3963, 0.6127, 0.7690]
   pose_offset: {theta: 0.006, x: 0.002, y: 0.002}
