@@ -193,8 +193,8 @@ void add_options(CLI::App &app, Args &args) {
                    throw CLI::ValidationError("--fail-on", "must be poor or bounded, not \"" + text + "\"");
                }
            },
-           "exit with status 3 when the verdict is poor (poor), or bounded or poor\n"
-           "(bounded); for scripts and CI")
+           "exit with status 3 when the verdict is that or worse: poor on poor only,\n"
+           "bounded on bounded or poor (the outputs are written all the same); for CI")
         ->type_name("poor|bounded");
     detail::options_at_most_once(app);
     set->multi_option_policy(CLI::MultiOptionPolicy::TakeAll); // each --set is one more edit

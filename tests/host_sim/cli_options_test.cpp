@@ -212,7 +212,9 @@ TEST(Cli, HelpExits0WithTheExplanations) {
         EXPECT_EQ(err, "") << flag;
         for (const char *line : {"usage: nsnt-sim", "SCENARIO.yaml", "without\n", "it the run is realistic",
                                  "--lcm [URL]", "udpm://239.255.76.67:7667?ttl=0", "exit status: 0 the run completed",
-                                 "1 the outputs could not be\nwritten, 2 bad arguments or a bad scenario"}) {
+                                 "1 the outputs could not be\nwritten (or, with --pil, the link to the target failed "
+                                 "during the run), 2 bad\narguments or a bad scenario",
+                                 "3 with --fail-on: the\nrun completed with that verdict or a worse one"}) {
             EXPECT_NE(out.find(line), std::string::npos) << flag << " lacks '" << line << "':\n" << out;
         }
         // The synopsis first, then what the command does; no CLI11 "REQUIRED" marks.
@@ -221,7 +223,7 @@ TEST(Cli, HelpExits0WithTheExplanations) {
                       "[--duration S]\n"
                       "                [--out DIR] [--no-trace] [--trace-every K] [--can-log FILE] [--quiet]\n"
                       "                [--set KEY=VALUE] [--lcm [URL]] [--lcm-log FILE] [--pil m4f] [--pil-image ELF]\n"
-                      "                [--pil-plugin SO]\n\nRuns the nsnt controller",
+                      "                [--pil-plugin SO] [--fail-on poor|bounded]\n\nRuns the nsnt controller",
                       0),
             0u)
             << out;
