@@ -28,7 +28,8 @@ nsnt::sim::Scenario minimal_scenario(const std::string &name, const std::string 
 
 TEST(Json, EscapesStrings) {
     const nsnt::sim::Scenario s = minimal_scenario("quote\" back\\slash\nnew\x01", "f.yaml");
-    const std::string json = nsnt::sim::summary_json(s, nsnt::sim::RunResult{});
+    const nsnt::sim::RunResult empty; // named: GCC 12's -Wmaybe-uninitialized misreads a RunResult{} temporary
+    const std::string json = nsnt::sim::summary_json(s, empty);
     EXPECT_NE(json.find(R"("name": "quote\" back\\slash\nnew\u0001")"), std::string::npos) << json;
 }
 
@@ -37,7 +38,8 @@ TEST(Json, ReplacesInvalidUtf8SoTheFileStaysJson) {
     const nsnt::sim::Scenario s =
         minimal_scenario("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x9a\x9c", // valid 2-, 3- and 4-byte sequences pass through
                          "bad\xff\xc3(\xed\xa0\x80\xc0\xaf\xe2\x82.yaml"); // stray, truncated, surrogate, overlong
-    const std::string json = nsnt::sim::summary_json(s, nsnt::sim::RunResult{});
+    const nsnt::sim::RunResult empty; // named: GCC 12's -Wmaybe-uninitialized misreads a RunResult{} temporary
+    const std::string json = nsnt::sim::summary_json(s, empty);
     // A strict parser (it throws on invalid UTF-8) reads it back.
     nlohmann::json d;
     ASSERT_NO_THROW(d = nlohmann::json::parse(json)) << json;
