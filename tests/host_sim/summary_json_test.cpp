@@ -28,8 +28,8 @@ nsnt::sim::Scenario minimal_scenario(const std::string &name, const std::string 
 
 TEST(Json, EscapesStrings) {
     const nsnt::sim::Scenario s = minimal_scenario("quote\" back\\slash\nnew\x01", "f.yaml");
-    const nsnt::sim::RunResult result;
-    const std::string json = nsnt::sim::summary_json(s, result);
+    const nsnt::sim::RunResult empty; // named: GCC 12's -Wmaybe-uninitialized misreads a RunResult{} temporary
+    const std::string json = nsnt::sim::summary_json(s, empty);
     EXPECT_NE(json.find(R"("name": "quote\" back\\slash\nnew\u0001")"), std::string::npos) << json;
 }
 
@@ -38,8 +38,8 @@ TEST(Json, ReplacesInvalidUtf8SoTheFileStaysJson) {
     const nsnt::sim::Scenario s =
         minimal_scenario("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x9a\x9c", // valid 2-, 3- and 4-byte sequences pass through
                          "bad\xff\xc3(\xed\xa0\x80\xc0\xaf\xe2\x82.yaml"); // stray, truncated, surrogate, overlong
-    const nsnt::sim::RunResult result;
-    const std::string json = nsnt::sim::summary_json(s, result);
+    const nsnt::sim::RunResult empty; // named: GCC 12's -Wmaybe-uninitialized misreads a RunResult{} temporary
+    const std::string json = nsnt::sim::summary_json(s, empty);
     // A strict parser (it throws on invalid UTF-8) reads it back.
     nlohmann::json d;
     ASSERT_NO_THROW(d = nlohmann::json::parse(json)) << json;
@@ -84,6 +84,16 @@ TEST(Json, HoldsTheRunAsItWas) {
     ASSERT_EQ(d.at("vehicle").at("trailers").size(), sc.vehicle.size());
     EXPECT_DOUBLE_EQ(d.at("vehicle").at("trailers").at(0).at("Lh").get<double>(), sc.vehicle[0].Lh_m);
     EXPECT_EQ(d.at("verdict"), nsnt::sim::verdict_name(r.metrics.verdict));
+    EXPECT_DOUBLE_EQ(d.at("verdict_thresholds").at("converged_position_m").get<double>(),
+                     sc.verdict.converged_position_m);
+    EXPECT_DOUBLE_EQ(d.at("verdict_thresholds").at("bounded_position_m").get<double>(), sc.verdict.bounded_position_m);
+    const nlohmann::json &tests = d.at("verdict_tests");
+    EXPECT_EQ(tests.at("bounded").get<bool>(), r.metrics.tests.bounded);
+    EXPECT_EQ(tests.at("converged").get<bool>(), r.metrics.tests.converged);
+    EXPECT_EQ(tests.at("no_fault").get<bool>(), r.metrics.fault_periods == 0);
+    EXPECT_DOUBLE_EQ(tests.at("position_max_late_m").get<double>(), r.metrics.tests.position_max_late_m);
+    EXPECT_DOUBLE_EQ(tests.at("split_s").get<double>(), 0.5 * (sc.steady_from_s + 2.0));
+    EXPECT_TRUE(tests.at("first_fault_t_s").is_null() == (r.metrics.fault_periods == 0));
     // The keys in the order docs/scenarios.md describes them.
     std::vector<std::string> keys;
     const nlohmann::ordered_json ordered = nlohmann::ordered_json::parse(nsnt::sim::summary_json(sc, r));
@@ -124,7 +134,9 @@ TEST(Json, HoldsTheRunAsItWas) {
                                            "wall_time_s",
                                            "real_time_factor",
                                            "verdict",
-                                           "verdict_reason"};
+                                           "verdict_reason",
+                                           "verdict_thresholds",
+                                           "verdict_tests"};
     EXPECT_EQ(keys, want);
 }
 
