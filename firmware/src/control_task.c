@@ -141,11 +141,13 @@ static void kernel_camera_counts(const nsnt_control_task_t *task, nsnt_telemetry
     if (fixed_core(task)) {
         tm->camera_accepted = task->estimator_q.accepted;
         tm->camera_rejected = task->estimator_q.rejected;
+        tm->camera_reacquired = task->estimator_q.reacquired;
         return;
     }
 #endif
     tm->camera_accepted = task->estimator.accepted;
     tm->camera_rejected = task->estimator.rejected;
+    tm->camera_reacquired = task->estimator.reacquired;
 }
 
 /* Takes whole turns off the reference heading past its window, and as many
@@ -353,7 +355,7 @@ static nsnt_status_t estimate_pose(nsnt_control_task_t *task, uint32_t now_us, c
     status = kernel_predict(task, now_us, wheels, beta_rad, beta_sc);
     while (n < NSNT_CAMERA_SAMPLES_PER_PERIOD && nsnt_hal_read_camera_pose(&z, &capture_us) == NSNT_OK) {
         const nsnt_fuse_result_t r = kernel_fuse(task, &z, capture_us);
-        if (r == NSNT_FUSE_ACCEPTED || r == NSNT_FUSE_FIRST_FIX) {
+        if (r == NSNT_FUSE_ACCEPTED || r == NSNT_FUSE_FIRST_FIX || r == NSNT_FUSE_REACQUIRED) {
             ++fused;
         }
         if (r == NSNT_FUSE_FIRST_FIX) {
@@ -361,7 +363,9 @@ static nsnt_status_t estimate_pose(nsnt_control_task_t *task, uint32_t now_us, c
              * start the estimate on the reference's side of +-pi, or Phi^S
              * (not 2pi-periodic in e_theta) would turn a full circle.
              * Sampling the reference at this period here changes nothing
-             * for the controller, which samples the same instant. */
+             * for the controller, which samples the same instant. A
+             * re-acquisition needs none: it continues the estimate's own
+             * heading (the camera's unwrapped near it). */
             kernel_align_to_reference(task);
         }
         ++n;

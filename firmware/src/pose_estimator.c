@@ -32,7 +32,8 @@ nsnt_check_t nsnt_estimator_check(const nsnt_estimator_cfg_t *cfg)
     }
     if (!in_unit_interval(cfg->gain_position) || !in_unit_interval(cfg->gain_heading) ||
         !positive(cfg->gate_position_m) || !positive(cfg->gate_heading_rad) || !nsnt_isfinite(cfg->gate_growth_mps) ||
-        cfg->gate_growth_mps < 0.0f || !positive(cfg->silence_timeout_s)) {
+        cfg->gate_growth_mps < 0.0f || !positive(cfg->silence_timeout_s) || (cfg->reacquire_fixes == 1u) ||
+        (cfg->reacquire_fixes > NSNT_EST_REACQUIRE_MAX)) {
         return nsnt_check_make(NSNT_ERR_ESTIMATOR, 0u, c.warnings);
     }
     return c;
@@ -165,7 +166,68 @@ static void start_from(nsnt_estimator_t *est, const nsnt_pose_t *z, uint32_t cap
     est->quiet_us = nsnt_clock_elapsed(est->history[est->newest].t_us, capture_us) > 0
                         ? (uint32_t)nsnt_clock_elapsed(est->history[est->newest].t_us, capture_us)
                         : 0u;
+    est->agreeing = 0u;
     ++est->accepted;
+}
+
+/* Returns 1 when the innovation (dx, dy, d_theta) lies outside the gate
+ * since_s after the last fix: the position gate widens by gate_growth_mps,
+ * the heading gate in the same proportion. */
+static int16_t outside_gate(const nsnt_estimator_cfg_t *cfg, float dx, float dy, float d_theta, float since_s)
+{
+    const float gate_m = cfg->gate_position_m + (cfg->gate_growth_mps * since_s);
+    const float gate_rad = cfg->gate_heading_rad * (gate_m / cfg->gate_position_m);
+    return (int16_t)((((dx * dx) + (dy * dy)) > (gate_m * gate_m)) || (nsnt_fabsf(d_theta) > gate_rad));
+}
+
+/* Moves the poses of the history from index first to the newest by the
+ * rigid transform that turns the pose at by dth about itself and puts it at
+ * (cx, cy): the odometry between those poses is kept. */
+static void move_rigidly(nsnt_estimator_t *est, uint16_t first, const nsnt_pose_t *at, float dth, float cx, float cy)
+{
+    const nsnt_sincos_t sc = nsnt_sincosf(dth);
+    const float c = sc.cosine;
+    const float s = sc.sine;
+    uint16_t k = first;
+    for (;;) {
+        nsnt_pose_t *p = &est->history[k].pose;
+        const float rx = p->x_m - at->x_m;
+        const float ry = p->y_m - at->y_m;
+        p->x_m = cx + ((c * rx) - (s * ry));
+        p->y_m = cy + ((s * rx) + (c * ry));
+        p->theta_rad += dth;
+        if (k == est->newest) {
+            break;
+        }
+        k = ring_next(k);
+    }
+}
+
+/* Returns 1 when the gated-out sample z (heading continued near at, the
+ * estimate at its capture time capture_us) agrees with the candidate: the
+ * candidate carried forward to capture_us by the odometry between the two
+ * captures (the estimate's motion from candidate_at to at, turned into the
+ * candidate's frame) lies within the gate of that interval. The estimate is
+ * not corrected between the two (an accepted sample drops the candidate), so
+ * that motion is odometry alone. */
+static int16_t agrees_with_candidate(const nsnt_estimator_t *est, const nsnt_pose_t *z, const nsnt_pose_t *at,
+                                     uint32_t capture_us)
+{
+    const nsnt_pose_t *cz = &est->candidate.pose;
+    const nsnt_pose_t *ca = &est->candidate_at;
+    const int32_t gap_us = nsnt_clock_elapsed(capture_us, est->candidate.t_us);
+    int16_t agrees = 0;
+    if ((est->agreeing > 0u) && (gap_us > 0)) {
+        const nsnt_sincos_t sc = nsnt_sincosf(cz->theta_rad - ca->theta_rad);
+        const float ox = at->x_m - ca->x_m;
+        const float oy = at->y_m - ca->y_m;
+        const float px = cz->x_m + ((sc.cosine * ox) - (sc.sine * oy));
+        const float py = cz->y_m + ((sc.sine * ox) + (sc.cosine * oy));
+        const float ptheta = cz->theta_rad + (at->theta_rad - ca->theta_rad);
+        agrees = (int16_t)(outside_gate(&est->cfg, z->x_m - px, z->y_m - py,
+                                        nsnt_unwrap_near(z->theta_rad, ptheta) - ptheta, 1.0e-6f * (float)gap_us) == 0);
+    }
+    return agrees;
 }
 
 nsnt_fuse_result_t nsnt_estimator_fuse(nsnt_estimator_t *est, const nsnt_pose_t *z, uint32_t capture_us)
@@ -176,7 +238,8 @@ nsnt_fuse_result_t nsnt_estimator_fuse(nsnt_estimator_t *est, const nsnt_pose_t 
     uint32_t at_us = capture_us;
     nsnt_pose_t at;
     uint32_t age_us;
-    float d_theta, dx, dy, since_s, gate_m, gate_rad;
+    float d_theta, dx, dy, since_s;
+    nsnt_fuse_result_t result = NSNT_FUSE_ACCEPTED;
 
     if (!nsnt_isfinite(z->theta_rad) || !nsnt_isfinite(z->x_m) || !nsnt_isfinite(z->y_m)) {
         ++est->rejected;
@@ -220,41 +283,42 @@ nsnt_fuse_result_t nsnt_estimator_fuse(nsnt_estimator_t *est, const nsnt_pose_t 
      * so the time from the last fix to this capture is quiet_us less it. */
     age_us = (uint32_t)nsnt_clock_elapsed(newest->t_us, capture_us);
     since_s = (est->quiet_us > age_us) ? 1.0e-6f * (float)(est->quiet_us - age_us) : 0.0f;
-    gate_m = est->cfg.gate_position_m + est->cfg.gate_growth_mps * since_s;
-    gate_rad = est->cfg.gate_heading_rad * (gate_m / est->cfg.gate_position_m);
-    if (dx * dx + dy * dy > gate_m * gate_m || nsnt_fabsf(d_theta) > gate_rad) {
-        ++est->rejected;
-        return NSNT_FUSE_GATED;
-    }
-
-    {
+    if (outside_gate(&est->cfg, dx, dy, d_theta, since_s) != 0) {
+        nsnt_pose_t zc = *z;
+        zc.theta_rad = at.theta_rad + d_theta;
+        if (agrees_with_candidate(est, &zc, &at, capture_us) == 0) {
+            est->agreeing = 1u;
+        } else if (est->agreeing < NSNT_EST_REACQUIRE_MAX) {
+            ++est->agreeing; /* saturates: with re-acquisition off the run may go on for ever */
+        } else {
+            /* saturated */
+        }
+        est->candidate.t_us = capture_us;
+        est->candidate.pose = zc;
+        est->candidate_at = at;
+        if ((est->cfg.reacquire_fixes == 0u) || (est->agreeing < est->cfg.reacquire_fixes)) {
+            ++est->rejected;
+            return NSNT_FUSE_GATED;
+        }
+        /* Restart from z: the whole history moves by the transform that
+         * puts the estimate at the capture time onto z, so the odometry
+         * since the capture is kept and older samples still in flight are
+         * compared in the new frame. */
+        move_rigidly(est, ring_next(est->newest), &at, d_theta, z->x_m, z->y_m);
+        ++est->reacquired;
+        result = NSNT_FUSE_REACQUIRED;
+    } else {
         /* Correct the pose at the capture time and move every later pose by
          * the same rigid transform, which keeps the odometry since then. */
-        const float dth = est->cfg.gain_heading * d_theta;
-        const nsnt_sincos_t sc = nsnt_sincosf(dth);
-        const float c = sc.cosine;
-        const float s = sc.sine;
-        const float cx = at.x_m + est->cfg.gain_position * dx;
-        const float cy = at.y_m + est->cfg.gain_position * dy;
-        uint16_t k = (j == est->newest) ? j : ring_next(j);
-        for (;;) {
-            nsnt_pose_t *p = &est->history[k].pose;
-            const float rx = p->x_m - at.x_m;
-            const float ry = p->y_m - at.y_m;
-            p->x_m = cx + c * rx - s * ry;
-            p->y_m = cy + s * rx + c * ry;
-            p->theta_rad += dth;
-            if (k == est->newest) {
-                break;
-            }
-            k = ring_next(k);
-        }
+        move_rigidly(est, (j == est->newest) ? j : ring_next(j), &at, est->cfg.gain_heading * d_theta,
+                     at.x_m + (est->cfg.gain_position * dx), at.y_m + (est->cfg.gain_position * dy));
     }
+    est->agreeing = 0u;
     if (age_us < est->quiet_us) {
         est->quiet_us = age_us;
     }
     ++est->accepted;
-    return NSNT_FUSE_ACCEPTED;
+    return result;
 }
 
 void nsnt_estimator_align_heading(nsnt_estimator_t *est, float near_rad)
@@ -265,6 +329,8 @@ void nsnt_estimator_align_heading(nsnt_estimator_t *est, float near_rad)
     for (i = 0u; i < NSNT_EST_HISTORY; ++i) {
         est->history[i].pose.theta_rad += shift_rad;
     }
+    est->candidate.pose.theta_rad += shift_rad; /* the candidate stays in the estimate's frame */
+    est->candidate_at.theta_rad += shift_rad;
 }
 
 nsnt_pose_t nsnt_estimator_pose(const nsnt_estimator_t *est)
@@ -292,4 +358,5 @@ void nsnt_estimator_rebase(nsnt_estimator_t *est, uint32_t newest_us)
     for (i = 0u; i < NSNT_EST_HISTORY; ++i) {
         est->history[i].t_us += shift_us;
     }
+    est->candidate.t_us += shift_us;
 }

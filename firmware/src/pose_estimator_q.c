@@ -34,6 +34,7 @@ nsnt_check_t nsnt_estimator_cfg_to_q(const nsnt_estimator_cfg_t *cfg, nsnt_estim
     out->gate_heading_rad = nsnt_q24_from_float(cfg->gate_heading_rad);
     out->gate_growth_mps = nsnt_q16_from_float(cfg->gate_growth_mps);
     out->silence_timeout_us = (uint32_t)(cfg->silence_timeout_s * 1.0e6f + 0.5f);
+    out->reacquire_fixes = cfg->reacquire_fixes;
     out->compensate_latency = cfg->compensate_latency;
     out->period_us = cfg->period_us;
     return nsnt_check_make(NSNT_OK, 0u, NSNT_WARN_NONE);
@@ -167,6 +168,7 @@ static void start_from(nsnt_estimator_q_t *est, const nsnt_pose_q_t *z, uint32_t
     }
     est->has_fix = 1;
     est->quiet_us = (since_us > 0) ? (uint32_t)since_us : 0u;
+    est->agreeing = 0u;
     ++est->accepted;
 }
 
@@ -176,6 +178,70 @@ static nsnt_q24_t position_gate(const nsnt_estimator_cfg_q_t *cfg, uint32_t sinc
     /* growth [Q16.16 m/s] x since [ms] x 256 / 1000, to Q8.24: 2^31 x 2^22 x 2^8 fits 64 bits. */
     const int64_t grown = ((int64_t)cfg->gate_growth_mps * (int64_t)(since_us / 1000u) * 256 + 500) / 1000;
     return nsnt_q_sat((int64_t)cfg->gate_position_m + grown);
+}
+
+/* Returns 1 when the innovation (dx, dy, d_theta) lies outside the gate
+ * since_us after the last fix (pose_estimator.c). */
+static int16_t outside_gate_q(const nsnt_estimator_cfg_q_t *cfg, nsnt_q24_t dx, nsnt_q24_t dy, nsnt_q24_t d_theta,
+                              uint32_t since_us)
+{
+    const nsnt_q24_t gate_m = position_gate(cfg, since_us);
+    const nsnt_q24_t gate_rad = nsnt_q_mul(cfg->gate_heading_rad, nsnt_q_div(gate_m, cfg->gate_position_m, 16u), 16u);
+    /* Squares in Q16.48, each below 2^62: their sum fits 64 unsigned bits. */
+    const uint64_t distance2 = (uint64_t)((int64_t)dx * dx) + (uint64_t)((int64_t)dy * dy);
+    return (int16_t)((distance2 > (uint64_t)((int64_t)gate_m * gate_m)) || (nsnt_q_abs(d_theta) > gate_rad));
+}
+
+/* Moves the poses of the history from index first to the newest by the
+ * rigid transform that turns the pose at by dth about itself and puts it at
+ * (cx, cy) (pose_estimator.c). */
+static void move_rigidly_q(nsnt_estimator_q_t *est, uint16_t first, const nsnt_pose_q_t *at, nsnt_q24_t dth,
+                           nsnt_q24_t cx, nsnt_q24_t cy)
+{
+    uint16_t k = first;
+    nsnt_q24_t s;
+    nsnt_q24_t c;
+    nsnt_q_sincos(dth, &s, &c);
+    for (;;) {
+        nsnt_pose_q_t *p = &est->history[k].pose;
+        const int64_t rx = (int64_t)p->x_m - at->x_m;
+        const int64_t ry = (int64_t)p->y_m - at->y_m;
+        p->x_m = nsnt_q_add(cx, nsnt_q_round_shift((c * rx) - (s * ry), 24u));
+        p->y_m = nsnt_q_add(cy, nsnt_q_round_shift((s * rx) + (c * ry), 24u));
+        p->theta_rad = nsnt_q_add(p->theta_rad, dth);
+        if (k == est->newest) {
+            break;
+        }
+        k = ring_next(k);
+    }
+}
+
+/* Returns 1 when the gated-out sample z (heading continued near at, the
+ * estimate at its capture time) agrees with the candidate carried forward
+ * by the odometry between the two captures (pose_estimator.c). */
+static int16_t agrees_with_candidate_q(const nsnt_estimator_q_t *est, const nsnt_pose_q_t *z, const nsnt_pose_q_t *at,
+                                       uint32_t capture_us)
+{
+    const nsnt_pose_q_t *cz = &est->candidate.pose;
+    const nsnt_pose_q_t *ca = &est->candidate_at;
+    const int32_t gap_us = nsnt_clock_elapsed(capture_us, est->candidate.t_us);
+    int16_t agrees = 0;
+    if ((est->agreeing > 0u) && (gap_us > 0)) {
+        nsnt_q24_t s;
+        nsnt_q24_t c;
+        nsnt_q_sincos(nsnt_q_sub(cz->theta_rad, ca->theta_rad), &s, &c);
+        {
+            const int64_t ox = (int64_t)at->x_m - ca->x_m;
+            const int64_t oy = (int64_t)at->y_m - ca->y_m;
+            const nsnt_q24_t px = nsnt_q_add(cz->x_m, nsnt_q_round_shift((c * ox) - (s * oy), 24u));
+            const nsnt_q24_t py = nsnt_q_add(cz->y_m, nsnt_q_round_shift((s * ox) + (c * oy), 24u));
+            const nsnt_q24_t ptheta = nsnt_q_add(cz->theta_rad, nsnt_q_sub(at->theta_rad, ca->theta_rad));
+            agrees = (int16_t)(outside_gate_q(&est->cfg, nsnt_q_sub(z->x_m, px), nsnt_q_sub(z->y_m, py),
+                                              nsnt_q_sub(nsnt_q24_unwrap_near(z->theta_rad, ptheta), ptheta),
+                                              (uint32_t)gap_us) == 0);
+        }
+    }
+    return agrees;
 }
 
 nsnt_fuse_result_t nsnt_estimator_fuse_q(nsnt_estimator_q_t *est, const nsnt_pose_q_t *z, uint32_t capture_us,
@@ -190,8 +256,7 @@ nsnt_fuse_result_t nsnt_estimator_fuse_q(nsnt_estimator_q_t *est, const nsnt_pos
     nsnt_q24_t d_theta;
     nsnt_q24_t dx;
     nsnt_q24_t dy;
-    nsnt_q24_t gate_m;
-    nsnt_q24_t gate_rad;
+    nsnt_fuse_result_t result = NSNT_FUSE_ACCEPTED;
 
     if (!finite) {
         ++est->rejected;
@@ -228,43 +293,40 @@ nsnt_fuse_result_t nsnt_estimator_fuse_q(nsnt_estimator_q_t *est, const nsnt_pos
     dx = nsnt_q_sub(z->x_m, at.x_m);
     dy = nsnt_q_sub(z->y_m, at.y_m);
     age_us = (uint32_t)nsnt_clock_elapsed(newest->t_us, capture_us);
-    gate_m = position_gate(&est->cfg, (est->quiet_us > age_us) ? (est->quiet_us - age_us) : 0u);
-    gate_rad = nsnt_q_mul(est->cfg.gate_heading_rad, nsnt_q_div(gate_m, est->cfg.gate_position_m, 16u), 16u);
-    /* Squares in Q16.48, each below 2^62: their sum fits 64 unsigned bits. */
-    if ((uint64_t)((int64_t)dx * dx) + (uint64_t)((int64_t)dy * dy) > (uint64_t)((int64_t)gate_m * gate_m) ||
-        nsnt_q_abs(d_theta) > gate_rad) {
-        ++est->rejected;
-        return NSNT_FUSE_GATED;
-    }
-
-    {
+    if (outside_gate_q(&est->cfg, dx, dy, d_theta, (est->quiet_us > age_us) ? (est->quiet_us - age_us) : 0u) != 0) {
+        nsnt_pose_q_t zc = *z;
+        zc.theta_rad = nsnt_q_add(at.theta_rad, d_theta);
+        if (agrees_with_candidate_q(est, &zc, &at, capture_us) == 0) {
+            est->agreeing = 1u;
+        } else if (est->agreeing < NSNT_EST_REACQUIRE_MAX) {
+            ++est->agreeing;
+        } else {
+            /* saturated */
+        }
+        est->candidate.t_us = capture_us;
+        est->candidate.pose = zc;
+        est->candidate_at = at;
+        if ((est->cfg.reacquire_fixes == 0u) || (est->agreeing < est->cfg.reacquire_fixes)) {
+            ++est->rejected;
+            return NSNT_FUSE_GATED;
+        }
+        /* Restart from z, the whole history moved rigidly (pose_estimator.c). */
+        move_rigidly_q(est, ring_next(est->newest), &at, d_theta, z->x_m, z->y_m);
+        ++est->reacquired;
+        result = NSNT_FUSE_REACQUIRED;
+    } else {
         /* The correction at the capture time, carried to every later pose
          * as one rigid transform (pose_estimator.c). */
-        const nsnt_q24_t dth = nsnt_q_mul(est->cfg.gain_heading, d_theta, 24u);
-        const nsnt_q24_t cx = nsnt_q_add(at.x_m, nsnt_q_mul(est->cfg.gain_position, dx, 24u));
-        const nsnt_q24_t cy = nsnt_q_add(at.y_m, nsnt_q_mul(est->cfg.gain_position, dy, 24u));
-        uint16_t k = (j == est->newest) ? j : ring_next(j);
-        nsnt_q24_t s;
-        nsnt_q24_t c;
-        nsnt_q_sincos(dth, &s, &c);
-        for (;;) {
-            nsnt_pose_q_t *p = &est->history[k].pose;
-            const int64_t rx = (int64_t)p->x_m - at.x_m;
-            const int64_t ry = (int64_t)p->y_m - at.y_m;
-            p->x_m = nsnt_q_add(cx, nsnt_q_round_shift(c * rx - s * ry, 24u));
-            p->y_m = nsnt_q_add(cy, nsnt_q_round_shift(s * rx + c * ry, 24u));
-            p->theta_rad = nsnt_q_add(p->theta_rad, dth);
-            if (k == est->newest) {
-                break;
-            }
-            k = ring_next(k);
-        }
+        move_rigidly_q(est, (j == est->newest) ? j : ring_next(j), &at, nsnt_q_mul(est->cfg.gain_heading, d_theta, 24u),
+                       nsnt_q_add(at.x_m, nsnt_q_mul(est->cfg.gain_position, dx, 24u)),
+                       nsnt_q_add(at.y_m, nsnt_q_mul(est->cfg.gain_position, dy, 24u)));
     }
+    est->agreeing = 0u;
     if (age_us < est->quiet_us) {
         est->quiet_us = age_us;
     }
     ++est->accepted;
-    return NSNT_FUSE_ACCEPTED;
+    return result;
 }
 
 void nsnt_estimator_align_heading_q(nsnt_estimator_q_t *est, nsnt_q24_t near_rad)
@@ -275,6 +337,8 @@ void nsnt_estimator_align_heading_q(nsnt_estimator_q_t *est, nsnt_q24_t near_rad
     for (i = 0u; i < NSNT_EST_HISTORY; ++i) {
         est->history[i].pose.theta_rad = nsnt_q_add(est->history[i].pose.theta_rad, shift_rad);
     }
+    est->candidate.pose.theta_rad = nsnt_q_add(est->candidate.pose.theta_rad, shift_rad);
+    est->candidate_at.theta_rad = nsnt_q_add(est->candidate_at.theta_rad, shift_rad);
 }
 
 nsnt_pose_q_t nsnt_estimator_pose_q(const nsnt_estimator_q_t *est)
@@ -301,4 +365,5 @@ void nsnt_estimator_rebase_q(nsnt_estimator_q_t *est, uint32_t newest_us)
     for (i = 0u; i < NSNT_EST_HISTORY; ++i) {
         est->history[i].t_us += shift_us;
     }
+    est->candidate.t_us += shift_us;
 }

@@ -149,6 +149,7 @@ void write_estimator(Writer &w, const nsnt_estimator_cfg_t &e) {
     w.f(1, "gate_heading_rad", e.gate_heading_rad);
     w.f(1, "gate_growth_mps", e.gate_growth_mps);
     w.f(1, "silence_timeout_s", e.silence_timeout_s);
+    w.line(1, "reacquire_fixes", std::to_string(e.reacquire_fixes) + "u");
     w.line(1, "compensate_latency", e.compensate_latency ? "1" : "0");
 }
 

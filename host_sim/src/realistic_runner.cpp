@@ -579,6 +579,7 @@ RunResult run_realistic(const Scenario &scenario, const RunOptions &options) {
     result.realistic.camera = loop.sensors().camera().stats();
     result.realistic.camera_accepted = task.telemetry.camera_accepted;
     result.realistic.camera_rejected = task.telemetry.camera_rejected;
+    result.realistic.camera_reacquired = task.telemetry.camera_reacquired;
     result.realistic.can = loop.can_stats();
     result.realistic.faults = loop.faults().reports();
     const Twist u0_end = loop.driven().tractor_twist();

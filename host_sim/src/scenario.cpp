@@ -186,6 +186,7 @@ nsnt_estimator_cfg_t estimator_cfg(const Scenario &scenario) {
     cfg.gate_heading_rad = static_cast<float>(e.gate_heading_rad);
     cfg.gate_growth_mps = static_cast<float>(e.gate_growth_mps);
     cfg.silence_timeout_s = static_cast<float>(e.silence_timeout_s);
+    cfg.reacquire_fixes = static_cast<uint16_t>(e.reacquire_fixes);
     cfg.compensate_latency = e.latency_compensation ? 1 : 0;
     return cfg;
 }

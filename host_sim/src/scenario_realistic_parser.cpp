@@ -252,7 +252,7 @@ WheelLoopConfig read_wheel_loop_section(const MapReader &m) {
 
 EstimatorConfig read_estimator_section(const MapReader &m) {
     m.restrict({"gain_position", "gain_heading", "gate_position", "gate_heading", "gate_growth", "silence_timeout",
-                "latency_compensation", "stop_ramp", "trailers"});
+                "reacquire_fixes", "latency_compensation", "stop_ramp", "trailers"});
     EstimatorConfig e;
     for (const char *key : {"gain_position", "gain_heading"}) {
         if (m.has(key)) {
@@ -268,6 +268,13 @@ EstimatorConfig read_estimator_section(const MapReader &m) {
     e.gate_heading_rad = m.ranged_or("gate_heading", e.gate_heading_rad, kGateHeadingRad);
     e.gate_growth_mps = m.ranged_or("gate_growth", e.gate_growth_mps, kGateGrowthMps);
     e.silence_timeout_s = m.ranged_or("silence_timeout", e.silence_timeout_s, kEstimatorTimeS);
+    e.reacquire_fixes =
+        static_cast<int>(integer_or(m, "reacquire_fixes", e.reacquire_fixes, 0, NSNT_EST_REACQUIRE_MAX));
+    if (e.reacquire_fixes == 1) {
+        fail_at(m.file(), m.require("reacquire_fixes"), m.path_of("reacquire_fixes"),
+                "must be 0 (never) or at least 2, got 1: a single gated-out sample would restart the estimate, "
+                "so the gate would reject nothing");
+    }
     e.latency_compensation = boolean_or(m, "latency_compensation", e.latency_compensation);
     e.stop_ramp_s = m.ranged_or("stop_ramp", e.stop_ramp_s, kEstimatorTimeS);
     return e;

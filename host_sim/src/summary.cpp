@@ -150,6 +150,7 @@ void add_realistic(Json &j, const Scenario &s, const RealisticStats &st) {
         {"outliers_generated", c.outliers},
         {"accepted", st.camera_accepted},
         {"rejected", st.camera_rejected},
+        {"reacquired", st.camera_reacquired},
     };
     j["drives"] = {
         {"max_current_A", st.max_current_A},
@@ -405,6 +406,11 @@ std::string summary_text(const Scenario &s, const RunResult &r, const std::strin
                     st.camera.dropped_window + st.camera.dropped_random + st.camera.dropped_overflow,
                     st.camera.dropped_window, st.camera.outliers, static_cast<unsigned long>(st.camera_accepted),
                     static_cast<unsigned long>(st.camera_rejected));
+        if (st.camera_reacquired > 0u) {
+            t += format("           the estimate restarted %lu time(s) from agreeing gated-out samples "
+                        "(controller.estimator.reacquire_fixes)\n",
+                        static_cast<unsigned long>(st.camera_reacquired));
+        }
         t += format("estimate   from the first fix at t = %.3g s: position rms %.3f mm, max %.3f mm; heading rms "
                     "%.2f mrad, max %.2f mrad\n",
                     st.first_fix_t_s, st.estimate_position_rms_m * 1e3, st.estimate_position_max_m * 1e3,

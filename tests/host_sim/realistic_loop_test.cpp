@@ -280,6 +280,7 @@ TEST_P(RealisticExperiments, EATracksToSubMillimetre) {
     EXPECT_LT(r.realistic.estimate_position_rms_m, 0.4e-3);
     EXPECT_EQ(r.realistic.camera_rejected, static_cast<std::uint32_t>(r.realistic.camera.outliers))
         << "the gate takes out exactly the generated outliers";
+    EXPECT_EQ(r.realistic.camera_reacquired, 0u) << "independent outliers never restart the estimate";
     EXPECT_LE(r.realistic.max_current_A, 5.0);
 }
 
@@ -305,6 +306,37 @@ TEST_P(RealisticExperiments, ECStaysBounded) {
     EXPECT_LT(r.metrics.position_rms_steady_m, 3.0e-3);
     EXPECT_EQ(r.metrics.jackknife_steady_periods, 0);
     EXPECT_EQ(r.metrics.fault_periods, 0);
+}
+
+// EA with seed 90: the first camera sample (t = 0.09 s) is an outlier, 0.24 rad
+// and 5 cm off. Without re-acquisition every later sample is gated out and the
+// silence timeout stops the vehicle at 5 s; with it (the default, K = 3) the
+// estimate restarts from the third agreeing sample (t = 0.21 s) and EA
+// converges. Measured: final position error 0.596 mm (float core), 0.592 mm
+// (fixed) at 20 s.
+TEST_P(RealisticExperiments, EASeed90ReacquiresAfterAnOutlierFirstFix) {
+    Scenario s = shortened(load("EA.yaml"), 20.0, 15.0);
+    s.realistic.sensors.seed = 90;
+    ASSERT_EQ(s.realistic.estimator.reacquire_fixes, 3);
+    const RunResult r = run_realistic(s, false, GetParam());
+    print_figures("EA seed 90", r);
+    std::printf("[ figures ] EA seed 90, %s core: %u re-acquisition(s), final position error %.3f mm\n",
+                core_name(r.core), r.realistic.camera_reacquired, r.metrics.position_final_m * 1e3);
+    ASSERT_TRUE(r.completed);
+    EXPECT_EQ(r.realistic.camera_reacquired, 1u);
+    EXPECT_FALSE(r.realistic.camera_silent);
+    EXPECT_EQ(r.metrics.fault_periods, 0);
+    EXPECT_EQ(r.metrics.verdict, Verdict::converged) << r.metrics.verdict_reason;
+    EXPECT_LT(r.metrics.position_final_m, 1.0e-3);
+
+    // The same run without the rule: the lock-out this rule removes.
+    s.duration_s = 6.0;
+    s.steady_from_s = 3.0;
+    s.realistic.estimator.reacquire_fixes = 0;
+    const RunResult off = run_realistic(s, false, GetParam());
+    EXPECT_EQ(off.realistic.camera_reacquired, 0u);
+    EXPECT_TRUE(off.realistic.camera_silent);
+    EXPECT_NEAR(off.realistic.camera_silent_t_s, 5.0, 0.1);
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -126,6 +127,30 @@ struct FloatCore {
         pose[2] = p.y_m;
         return r;
     }
+    // One estimator driven step by step (init, fuse, predict with beta = 0, pose, re-acquisitions).
+    static nsnt_estimator_t &drive_state()
+    {
+        static nsnt_estimator_t est;
+        return est;
+    }
+    static void drive_init(const nsnt_estimator_cfg_t &cfg) { nsnt_estimator_init(&drive_state(), &cfg, 0u); }
+    static nsnt_fuse_result_t drive_fuse(const nsnt_pose_t &z, uint32_t capture_us)
+    {
+        return nsnt_estimator_fuse(&drive_state(), &z, capture_us);
+    }
+    static void drive_predict(uint32_t t_us, float wheel_radps)
+    {
+        const float beta[NSNT_MAX_TRAILERS] = {};
+        EXPECT_EQ(nsnt_estimator_predict(&drive_state(), t_us, {wheel_radps, wheel_radps}, beta), NSNT_OK);
+    }
+    static void drive_pose(double *pose)
+    {
+        const nsnt_pose_t p = nsnt_estimator_pose(&drive_state());
+        pose[0] = p.theta_rad;
+        pose[1] = p.x_m;
+        pose[2] = p.y_m;
+    }
+    static uint32_t drive_reacquired() { return drive_state().reacquired; }
 };
 
 // The fixed core: configuration converted at init, inputs and outputs at the call.
@@ -254,6 +279,37 @@ struct FixedCore {
         pose[2] = p.y_m / 16777216.0;
         return r;
     }
+    static nsnt_estimator_q_t &drive_state()
+    {
+        static nsnt_estimator_q_t est;
+        return est;
+    }
+    static void drive_init(const nsnt_estimator_cfg_t &cfg)
+    {
+        nsnt_estimator_cfg_q_t cq;
+        ASSERT_EQ(nsnt_estimator_cfg_to_q(&cfg, &cq).status, NSNT_OK);
+        EXPECT_EQ(cq.reacquire_fixes, cfg.reacquire_fixes);
+        nsnt_estimator_init_q(&drive_state(), &cq, 0u);
+    }
+    static nsnt_fuse_result_t drive_fuse(const nsnt_pose_t &z, uint32_t capture_us)
+    {
+        const nsnt_pose_q_t zq = nsnt_pose_to_q(&z);
+        return nsnt_estimator_fuse_q(&drive_state(), &zq, capture_us, 1);
+    }
+    static void drive_predict(uint32_t t_us, float wheel_radps)
+    {
+        const nsnt_q24_t beta[NSNT_MAX_TRAILERS] = {};
+        const nsnt_q16_t w = nsnt_q16_from_float(wheel_radps);
+        EXPECT_EQ(nsnt_estimator_predict_q(&drive_state(), t_us, {w, w}, beta, 1), NSNT_OK);
+    }
+    static void drive_pose(double *pose)
+    {
+        const nsnt_pose_q_t p = nsnt_estimator_pose_q(&drive_state());
+        pose[0] = p.theta_rad / 16777216.0;
+        pose[1] = p.x_m / 16777216.0;
+        pose[2] = p.y_m / 16777216.0;
+    }
+    static uint32_t drive_reacquired() { return drive_state().reacquired; }
 };
 
 template <typename Core>
@@ -611,6 +667,99 @@ TYPED_TEST(Kernels, PredictorMatchesDoubleOverOneSecond)
                 TypeParam::name, err, std::fabs(pose[0] - th), TypeParam::predict_pos);
     EXPECT_LT(err, TypeParam::predict_pos);
     EXPECT_LT(std::fabs(pose[0] - th), TypeParam::predict_pos * 10.0);
+}
+
+// The chain drives straight (beta = 0, both wheels 2 rad/s: 0.1 m/s) along
+// heading 0.5 from (0.1, -0.2); every 40 ms the camera sends the pose taken
+// 80 ms earlier, sample i offset by offsets[i] (theta, x, y). Writes each
+// sample's result and the final |estimate - truth| (position, heading).
+template <typename Core>
+void drive_straight(const nsnt_estimator_cfg_t &cfg, const std::vector<std::array<float, 3>> &offsets,
+                    std::vector<nsnt_fuse_result_t> *results, double *position_error_m, double *heading_error_rad)
+{
+    const double theta = 0.5, v = 0.1;
+    auto truth = [&](uint32_t t_us, double *q) {
+        q[0] = theta;
+        q[1] = 0.1 + v * 1e-6 * t_us * std::cos(theta);
+        q[2] = -0.2 + v * 1e-6 * t_us * std::sin(theta);
+    };
+    Core::drive_init(cfg);
+    uint32_t now_us = 80000u;
+    for (const auto &o : offsets) {
+        const uint32_t taken_us = now_us - 80000u;
+        double q[3];
+        truth(taken_us, q);
+        const nsnt_pose_t z{static_cast<float>(q[0]) + o[0], static_cast<float>(q[1]) + o[1],
+                            static_cast<float>(q[2]) + o[2]};
+        results->push_back(Core::drive_fuse(z, taken_us));
+        for (int k = 0; k < 4; ++k) {
+            now_us += 10000u;
+            Core::drive_predict(now_us, 2.0f);
+        }
+    }
+    double q[3], p[3];
+    truth(now_us, q);
+    Core::drive_pose(p);
+    *position_error_m = std::hypot(p[1] - q[1], p[2] - q[2]);
+    *heading_error_rad = std::fabs(p[0] - q[0]);
+}
+
+TYPED_TEST(Kernels, AnOutlierFirstFixIsReplacedAfterThreeAgreeingSamples)
+{
+    nsnt_estimator_cfg_t cfg = ea_estimator_cfg();
+    cfg.reacquire_fixes = 3;
+    // The first sample off as EA seed 90's: 0.24 rad (gate 0.15) and 5 cm; then the truth.
+    std::vector<std::array<float, 3>> offsets(40, {0.0f, 0.0f, 0.0f});
+    offsets[0] = {0.24f, 0.03f, 0.04f};
+    std::vector<nsnt_fuse_result_t> r;
+    double pos_err = 0.0, head_err = 0.0;
+    drive_straight<TypeParam>(cfg, offsets, &r, &pos_err, &head_err);
+    ASSERT_EQ(r.size(), offsets.size());
+    EXPECT_EQ(r[0], NSNT_FUSE_FIRST_FIX);
+    EXPECT_EQ(r[1], NSNT_FUSE_GATED);
+    EXPECT_EQ(r[2], NSNT_FUSE_GATED);
+    EXPECT_EQ(r[3], NSNT_FUSE_REACQUIRED);
+    for (std::size_t i = 4; i < r.size(); ++i) {
+        EXPECT_EQ(r[i], NSNT_FUSE_ACCEPTED) << i;
+    }
+    EXPECT_EQ(TypeParam::drive_reacquired(), 1u);
+    std::printf("%s re-acquisition: position error %.3g m, heading %.3g rad after 1.6 s (bound %.3g m)\n",
+                TypeParam::name, pos_err, head_err, TypeParam::predict_pos);
+    EXPECT_LT(pos_err, TypeParam::predict_pos);
+    EXPECT_LT(head_err, TypeParam::predict_pos);
+
+    // Off (K = 0): the same samples lock the gate out.
+    cfg.reacquire_fixes = 0;
+    r.clear();
+    drive_straight<TypeParam>(cfg, offsets, &r, &pos_err, &head_err);
+    for (std::size_t i = 1; i < r.size(); ++i) {
+        EXPECT_EQ(r[i], NSNT_FUSE_GATED) << i;
+    }
+    EXPECT_EQ(TypeParam::drive_reacquired(), 0u);
+}
+
+TYPED_TEST(Kernels, AlternatingOutliersDoNotRestart)
+{
+    nsnt_estimator_cfg_t cfg = ea_estimator_cfg();
+    cfg.reacquire_fixes = 3;
+    // Two fit samples, then 12 outliers 6-10 cm off on alternate sides, then fit ones.
+    std::vector<std::array<float, 3>> offsets(30, {0.0f, 0.0f, 0.0f});
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> mag(0.06f, 0.1f), head(-0.1f, 0.1f);
+    for (int i = 2; i < 14; ++i) {
+        offsets[static_cast<std::size_t>(i)] = {head(rng), 0.0f, (i % 2 == 0 ? 1.0f : -1.0f) * mag(rng)};
+    }
+    std::vector<nsnt_fuse_result_t> r;
+    double pos_err = 0.0, head_err = 0.0;
+    drive_straight<TypeParam>(cfg, offsets, &r, &pos_err, &head_err);
+    for (std::size_t i = 2; i < 14; ++i) {
+        EXPECT_EQ(r[i], NSNT_FUSE_GATED) << i;
+    }
+    for (std::size_t i = 14; i < r.size(); ++i) {
+        EXPECT_EQ(r[i], NSNT_FUSE_ACCEPTED) << i;
+    }
+    EXPECT_EQ(TypeParam::drive_reacquired(), 0u);
+    EXPECT_LT(pos_err, TypeParam::predict_pos);
 }
 
 } // namespace

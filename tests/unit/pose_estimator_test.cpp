@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 extern "C" {
 #include "nsnt/pose_estimator.h"
@@ -288,6 +289,185 @@ TEST(PoseEstimator, ARebaseMovesTheStampsAndKeepsThePosesAndTheSilence)
     // A sample of the new clock, taken 5 periods ago at the pose of then, is fused.
     const nsnt_pose_t then{0.0f, x_before - 0.004f, 0.0f};
     EXPECT_EQ(nsnt_estimator_fuse(&est, &then, now - 5u * kPeriodUs), NSNT_FUSE_ACCEPTED);
+}
+
+// The trailer drives straight along the heading truth_theta_rad at 0.1 m/s from
+// the origin (both wheels 2 rad/s, beta = 0); every 40 ms the camera sends a
+// pose taken 80 ms earlier. The test chooses each sample (the truth or not).
+class Drive {
+public:
+    static constexpr uint32_t kCameraUs = 40000, kLatencyUs = 80000;
+    static constexpr float kTheta = 0.3f;
+
+    explicit Drive(uint16_t reacquire_fixes)
+    {
+        nsnt_estimator_cfg_t c = cfg_one_trailer();
+        c.gate_growth_mps = 0.01f; // slower than a 0.4 rad heading error drives the odometry off (0.04 m/s)
+        c.reacquire_fixes = reacquire_fixes;
+        EXPECT_EQ(nsnt_estimator_check(&c).status, NSNT_OK);
+        nsnt_estimator_init(&est, &c, 0);
+        now_us = kLatencyUs; // the first sample, taken at 0, arrives now
+    }
+    static nsnt_pose_t truth(uint32_t t_us)
+    {
+        const double d = 0.1 * 1e-6 * t_us;
+        return {kTheta, static_cast<float>(d * std::cos(kTheta)), static_cast<float>(d * std::sin(kTheta))};
+    }
+    // Fuses the sample taken at the newest camera instant, truth plus
+    // (d_theta, dx, dy), then predicts on to the next camera period.
+    nsnt_fuse_result_t sample(float d_theta, float dx, float dy)
+    {
+        const uint32_t taken = now_us - kLatencyUs;
+        nsnt_pose_t z = truth(taken);
+        z.theta_rad += d_theta;
+        z.x_m += dx;
+        z.y_m += dy;
+        const nsnt_fuse_result_t r = nsnt_estimator_fuse(&est, &z, taken);
+        const float beta[1] = {0.0f};
+        for (uint32_t k = 0; k < kCameraUs / kPeriodUs; ++k) {
+            now_us += kPeriodUs;
+            EXPECT_EQ(nsnt_estimator_predict(&est, now_us, nsnt_wheel_speeds_t{2.0f, 2.0f}, beta), NSNT_OK);
+        }
+        return r;
+    }
+    nsnt_fuse_result_t truth_sample() { return sample(0.0f, 0.0f, 0.0f); }
+    // |estimate - truth| now [m] and the heading error [rad].
+    double position_error_m() const
+    {
+        const nsnt_pose_t p = nsnt_estimator_pose(&est), t = truth(now_us);
+        return std::hypot(p.x_m - t.x_m, p.y_m - t.y_m);
+    }
+    double heading_error_rad() const { return std::fabs(nsnt_estimator_pose(&est).theta_rad - kTheta); }
+
+    nsnt_estimator_t est{};
+    uint32_t now_us = 0;
+};
+
+TEST(PoseEstimator, ChecksTheReacquisitionCount)
+{
+    nsnt_estimator_cfg_t c = cfg_one_trailer();
+    for (const uint16_t k : {0, 2, 3, static_cast<int>(NSNT_EST_REACQUIRE_MAX)}) {
+        c.reacquire_fixes = k;
+        EXPECT_EQ(nsnt_estimator_check(&c).status, NSNT_OK) << k;
+    }
+    for (const uint16_t k : {1, static_cast<int>(NSNT_EST_REACQUIRE_MAX) + 1}) {
+        c.reacquire_fixes = k;
+        EXPECT_EQ(nsnt_estimator_check(&c).status, NSNT_ERR_ESTIMATOR) << k;
+    }
+}
+
+TEST(PoseEstimator, AnOutlierFirstFixIsReplacedAfterKAgreeingSamples)
+{
+    Drive d(3);
+    // The first sample is an outlier: 0.4 rad (gate 0.3) and 5 cm off.
+    ASSERT_EQ(d.sample(0.4f, 0.03f, -0.04f), NSNT_FUSE_FIRST_FIX);
+    EXPECT_EQ(d.truth_sample(), NSNT_FUSE_GATED);
+    EXPECT_EQ(d.truth_sample(), NSNT_FUSE_GATED);
+    EXPECT_EQ(d.est.agreeing, 2u);
+    EXPECT_GT(d.position_error_m(), 0.03) << "centimetres off";
+    EXPECT_EQ(d.truth_sample(), NSNT_FUSE_REACQUIRED) << "the third agreeing sample restarts the estimate";
+    EXPECT_EQ(d.est.reacquired, 1u);
+    EXPECT_EQ(d.est.agreeing, 0u);
+    // Restarted from the sample taken 80 ms ago, with the odometry since:
+    // at the truth now, not 8 mm behind it.
+    EXPECT_LT(d.position_error_m(), 1e-4);
+    EXPECT_LT(d.heading_error_rad(), 1e-5);
+    for (int i = 0; i < 20; ++i) {
+        ASSERT_EQ(d.truth_sample(), NSNT_FUSE_ACCEPTED) << i;
+    }
+    EXPECT_EQ(d.est.rejected, 2u);
+    EXPECT_EQ(d.est.accepted, 22u) << "first fix, re-acquisition, 20 accepted";
+    EXPECT_EQ(d.est.reacquired, 1u);
+}
+
+TEST(PoseEstimator, WithoutReacquisitionAnOutlierFirstFixLocksTheGateOut)
+{
+    Drive d(0);
+    ASSERT_EQ(d.sample(0.4f, 0.03f, -0.04f), NSNT_FUSE_FIRST_FIX);
+    for (int i = 0; i < 50; ++i) {
+        ASSERT_EQ(d.truth_sample(), NSNT_FUSE_GATED) << i;
+    }
+    EXPECT_EQ(d.est.reacquired, 0u);
+    EXPECT_NEAR(d.heading_error_rad(), 0.4, 1e-5) << "still the outlier's heading after 2 s";
+}
+
+TEST(PoseEstimator, KMinusOneAgreeingSamplesThenAFitOneDoNotRestart)
+{
+    Drive d(3);
+    ASSERT_EQ(d.truth_sample(), NSNT_FUSE_FIRST_FIX);
+    ASSERT_EQ(d.truth_sample(), NSNT_FUSE_ACCEPTED);
+    // Two samples biased alike (agreeing with each other), then a fit one.
+    EXPECT_EQ(d.sample(0.0f, 0.0f, 0.2f), NSNT_FUSE_GATED);
+    EXPECT_EQ(d.sample(0.0f, 0.0f, 0.2f), NSNT_FUSE_GATED);
+    EXPECT_EQ(d.est.agreeing, 2u);
+    EXPECT_EQ(d.truth_sample(), NSNT_FUSE_ACCEPTED);
+    EXPECT_EQ(d.est.agreeing, 0u) << "an accepted sample drops the candidate";
+    // Two more biased ones count from one again.
+    EXPECT_EQ(d.sample(0.0f, 0.0f, 0.2f), NSNT_FUSE_GATED);
+    EXPECT_EQ(d.sample(0.0f, 0.0f, 0.2f), NSNT_FUSE_GATED);
+    EXPECT_EQ(d.est.reacquired, 0u);
+    EXPECT_LT(d.position_error_m(), 1e-3) << "nothing gated moved the estimate";
+    // A third in a row: the camera now consistently says otherwise.
+    EXPECT_EQ(d.sample(0.0f, 0.0f, 0.2f), NSNT_FUSE_REACQUIRED);
+    EXPECT_NEAR(d.position_error_m(), 0.2, 1e-3);
+    EXPECT_EQ(d.est.reacquired, 1u);
+}
+
+TEST(PoseEstimator, MutuallyInconsistentOutliersNeverRestart)
+{
+    Drive d(3);
+    ASSERT_EQ(d.truth_sample(), NSNT_FUSE_FIRST_FIX);
+    ASSERT_EQ(d.truth_sample(), NSNT_FUSE_ACCEPTED);
+    // 20 outliers in a row (0.8 s: the gate grows to 0.14 m), each 0.2-0.4 m
+    // off on alternate sides, heading within +-0.2 rad: consecutive ones lie
+    // 0.4 m or more apart, far outside the gate between them.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> mag(0.2f, 0.4f), head(-0.2f, 0.2f), along(-0.05f, 0.05f);
+    for (int i = 0; i < 20; ++i) {
+        const float side = (i % 2 == 0) ? 1.0f : -1.0f;
+        ASSERT_EQ(d.sample(head(rng), along(rng), side * mag(rng)), NSNT_FUSE_GATED) << i;
+        EXPECT_EQ(d.est.agreeing, 1u) << i;
+    }
+    EXPECT_EQ(d.est.reacquired, 0u);
+    EXPECT_EQ(d.truth_sample(), NSNT_FUSE_ACCEPTED);
+    EXPECT_LT(d.position_error_m(), 1e-3);
+    // Outliers between fit samples, as the shipped scenarios have them.
+    for (int i = 0; i < 30; ++i) {
+        EXPECT_EQ(d.sample(0.0f, 0.0f, 0.3f), NSNT_FUSE_GATED) << i;
+        EXPECT_EQ(d.truth_sample(), NSNT_FUSE_ACCEPTED) << i;
+    }
+    EXPECT_EQ(d.est.reacquired, 0u);
+}
+
+TEST(PoseEstimator, TheCounterCountsEachReacquisition)
+{
+    Drive d(2);
+    ASSERT_EQ(d.sample(0.5f, 0.0f, 0.0f), NSNT_FUSE_FIRST_FIX);
+    EXPECT_EQ(d.truth_sample(), NSNT_FUSE_GATED);
+    EXPECT_EQ(d.truth_sample(), NSNT_FUSE_REACQUIRED);
+    EXPECT_EQ(d.truth_sample(), NSNT_FUSE_ACCEPTED);
+    // Mid-run the camera is moved 0.25 m: after two agreeing samples the estimate follows.
+    EXPECT_EQ(d.sample(0.0f, 0.25f, 0.0f), NSNT_FUSE_GATED);
+    EXPECT_EQ(d.sample(0.0f, 0.25f, 0.0f), NSNT_FUSE_REACQUIRED);
+    EXPECT_EQ(d.sample(0.0f, 0.25f, 0.0f), NSNT_FUSE_ACCEPTED);
+    EXPECT_EQ(d.est.reacquired, 2u);
+    EXPECT_EQ(d.est.rejected, 2u);
+}
+
+TEST(PoseEstimator, TheCandidateFollowsARebaseOfTheClock)
+{
+    Drive d(3);
+    ASSERT_EQ(d.sample(0.4f, 0.0f, 0.0f), NSNT_FUSE_FIRST_FIX);
+    EXPECT_EQ(d.truth_sample(), NSNT_FUSE_GATED);
+    EXPECT_EQ(d.truth_sample(), NSNT_FUSE_GATED);
+    // The clock steps by 2^31 us; the task re-stamps the history, and the
+    // candidate with it, so the next sample (of the new clock) still agrees.
+    const uint32_t shift_us = 0x80000000u;
+    const uint32_t newest_us = d.now_us;
+    nsnt_estimator_rebase(&d.est, newest_us + shift_us);
+    const uint32_t taken = newest_us - Drive::kLatencyUs;
+    const nsnt_pose_t z = Drive::truth(taken);
+    EXPECT_EQ(nsnt_estimator_fuse(&d.est, &z, taken + shift_us), NSNT_FUSE_REACQUIRED);
 }
 
 } // namespace

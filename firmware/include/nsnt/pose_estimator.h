@@ -15,6 +15,15 @@
  * transform of every later pose, so odometry since t_c is kept. A gate that
  * widens with the time since the last accepted fix rejects outliers. See
  * docs/estimator.md for why this and not an EKF.
+ *
+ * Re-acquisition: a wrong estimate (an outlier taken as the first fix, drift
+ * through a long dark spell) puts every later, correct sample outside the
+ * gate for ever. Outliers are rare and mutually inconsistent; correct samples
+ * agree with each other. So a gated-out sample is kept as a candidate, and
+ * the next gated-out one is compared with it carried forward by the odometry
+ * between their capture times, against the gate of that interval; when
+ * reacquire_fixes consecutive gated-out samples agree so, the estimate
+ * restarts from the newest, moved rigidly with its whole history.
  */
 #ifndef NSNT_POSE_ESTIMATOR_H
 #define NSNT_POSE_ESTIMATOR_H
@@ -38,6 +47,11 @@ extern "C" {
 #define NSNT_EST_HISTORY 64
 #endif
 
+/* The most consecutive agreeing gated-out samples a re-acquisition may be
+ * configured to wait for: 40 s of a 25 Hz camera, far beyond any silence
+ * timeout worth having. */
+#define NSNT_EST_REACQUIRE_MAX 1000u
+
 typedef struct {
     nsnt_chain_t chain;         /* geometry for prediction: the best-known TRUE vehicle,
                                     not the controller's deliberately altered model (eq. 29) */
@@ -48,6 +62,10 @@ typedef struct {
     float gate_heading_rad;     /* heading innovation gate right after a fix [rad] */
     float gate_growth_mps;      /* gate widening per second without a fix [m/s] (bound on drift) */
     float silence_timeout_s;    /* no accepted fix for longer than this: camera silent */
+    uint16_t reacquire_fixes;   /* K: after K consecutive gated-out samples that agree among themselves
+                                   the estimate restarts from the newest; 0: never (the gate alone);
+                                   1 is refused (it would accept every outlier), at most
+                                   NSNT_EST_REACQUIRE_MAX */
     int16_t compensate_latency; /* 1: fuse at the capture time (normal); 0: as if taken now */
     uint32_t period_us;         /* the least a prediction adds to the silence [us]: the control task
                                    sets its period (nsnt_control_task_use_estimator); 0: the clock's
@@ -60,7 +78,9 @@ typedef enum {
     NSNT_FUSE_GATED,        /* outlier: innovation outside the gate, ignored */
     NSNT_FUSE_TOO_OLD,      /* taken before the oldest kept pose, ignored */
     NSNT_FUSE_FROM_FUTURE,  /* stamped after the newest prediction, ignored */
-    NSNT_FUSE_BAD_SAMPLE    /* not finite, ignored */
+    NSNT_FUSE_BAD_SAMPLE,   /* not finite, ignored */
+    NSNT_FUSE_REACQUIRED    /* outside the gate, but the reacquire_fixes-th consecutive one to agree
+                               with the one before: the estimate restarts from it */
 } nsnt_fuse_result_t;
 
 typedef struct {
@@ -75,17 +95,23 @@ typedef struct {
     nsnt_stamped_pose_t history[NSNT_EST_HISTORY]; /* ring of predicted (and corrected) poses */
     uint16_t newest;                               /* index of the newest entry (the current estimate) */
     uint16_t count;                                /* entries in use */
-    uint32_t quiet_us; /* since the capture of the last accepted camera sample (before the first
+    uint32_t quiet_us;             /* since the capture of the last accepted camera sample (before the first
                            fix: since init), up to the newest prediction [us]; counted from the
                            advances of the predictions, never from a difference of distant stamps,
                            so a wrapping or stepping clock cannot hide a silence; saturates */
-    int16_t has_fix;   /* 0 until the first camera sample */
-    uint32_t accepted; /* camera samples applied */
-    uint32_t rejected; /* camera samples ignored (gate, age, non-finite) */
+    int16_t has_fix;               /* 0 until the first camera sample */
+    uint32_t accepted;             /* camera samples applied (first fix and re-acquisitions included) */
+    uint32_t rejected;             /* camera samples ignored (gate, age, non-finite) */
+    nsnt_stamped_pose_t candidate; /* the newest gated-out sample, its heading continued near the estimate's */
+    nsnt_pose_t candidate_at;      /* the estimate at the candidate's capture time */
+    uint16_t agreeing;             /* consecutive gated-out samples agreeing, the candidate the newest;
+                                      0: no candidate (after init, a fix, an accepted sample) */
+    uint32_t reacquired;           /* restarts from agreeing gated-out samples (NSNT_FUSE_REACQUIRED) */
 } nsnt_estimator_t;
 
 /* Returns NSNT_ERR_ESTIMATOR for gains outside (0, 1], non-positive gates or
- * timeout, and the chain/tractor checks otherwise. */
+ * timeout, reacquire_fixes of 1 or above NSNT_EST_REACQUIRE_MAX, and the
+ * chain/tractor checks otherwise. */
 nsnt_check_t nsnt_estimator_check(const nsnt_estimator_cfg_t *cfg);
 
 /* Resets the estimator at time t_us, with no fix yet, and derives the
@@ -110,7 +136,9 @@ nsnt_status_t nsnt_estimator_predict(nsnt_estimator_t *est, uint32_t t_us, nsnt_
 nsnt_status_t nsnt_estimator_predict_sc(nsnt_estimator_t *est, uint32_t t_us, nsnt_wheel_speeds_t wheels,
                                         const float *beta_rad, const nsnt_sincos_t *beta_sc);
 
-/* Fuses one camera pose z taken at capture_us (see the header comment). */
+/* Fuses one camera pose z taken at capture_us (see the header comment):
+ * NSNT_FUSE_ACCEPTED, NSNT_FUSE_REACQUIRED and NSNT_FUSE_FIRST_FIX apply it,
+ * the others ignore it. */
 nsnt_fuse_result_t nsnt_estimator_fuse(nsnt_estimator_t *est, const nsnt_pose_t *z, uint32_t capture_us);
 
 /* Shifts every heading of the estimate by the multiple of 2 pi that brings

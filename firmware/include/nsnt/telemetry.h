@@ -44,14 +44,15 @@ typedef struct {
     float scale;                       /* scaling factor s >= 1 */
     float wheel_right_radps;           /* wheel speed commands [rad/s] */
     float wheel_left_radps;
-    uint16_t jackknife_joints; /* articulations with v_{i-1} v_i < 0 in the model's prediction */
-    uint16_t faults;           /* NSNT_FAULT_* bits of this period */
-    int16_t estimated;         /* 1: q_N is the firmware's estimate; 0: the HAL's pose */
-    uint16_t camera_fused;     /* camera samples accepted in this period */
-    uint32_t camera_accepted;  /* camera samples accepted since init */
-    uint32_t camera_rejected;  /* camera samples rejected since init (gate, age, NaN) */
-    float stop_factor;         /* 1 normally; ramps to 0 in a controlled stop */
-    nsnt_status_t status;      /* NSNT_OK, or the reason for a zero command */
+    uint16_t jackknife_joints;  /* articulations with v_{i-1} v_i < 0 in the model's prediction */
+    uint16_t faults;            /* NSNT_FAULT_* bits of this period */
+    int16_t estimated;          /* 1: q_N is the firmware's estimate; 0: the HAL's pose */
+    uint16_t camera_fused;      /* camera samples accepted in this period */
+    uint32_t camera_accepted;   /* camera samples accepted since init */
+    uint32_t camera_rejected;   /* camera samples rejected since init (gate, age, NaN) */
+    uint32_t camera_reacquired; /* restarts of the estimate from agreeing gated-out samples since init */
+    float stop_factor;          /* 1 normally; ramps to 0 in a controlled stop */
+    nsnt_status_t status;       /* NSNT_OK, or the reason for a zero command */
 } nsnt_telemetry_t;
 
 #ifdef __cplusplus

@@ -2,8 +2,8 @@
  * nsnt/fixed/pose_estimator_q.h - the guidance pose estimate in fixed point,
  * twin of nsnt/pose_estimator.h: the same predictor (odometry through the
  * chain, midpoint heading), the same latency-compensated complementary
- * filter with its widening gate, the same silence bookkeeping in integer
- * microseconds. Poses as nsnt_pose_q_t (Q8.24), gains in Q8.24, the
+ * filter with its widening gate, the same re-acquisition from agreeing
+ * gated-out samples, the same silence bookkeeping in integer microseconds. Poses as nsnt_pose_q_t (Q8.24), gains in Q8.24, the
  * position gate in Q8.24 and its growth in Q16.16.
  */
 #ifndef NSNT_FIXED_POSE_ESTIMATOR_Q_H
@@ -33,6 +33,7 @@ typedef struct {
     nsnt_q24_t gate_heading_rad; /* Q8.24 */
     nsnt_q16_t gate_growth_mps;  /* Q16.16 */
     uint32_t silence_timeout_us; /* [us] */
+    uint16_t reacquire_fixes;    /* as nsnt_estimator_cfg_t.reacquire_fixes */
     int16_t compensate_latency;
     uint32_t period_us;
 } nsnt_estimator_cfg_q_t;
@@ -51,6 +52,10 @@ typedef struct {
     int16_t has_fix;
     uint32_t accepted;
     uint32_t rejected;
+    nsnt_stamped_pose_q_t candidate; /* as nsnt_estimator_t.candidate */
+    nsnt_pose_q_t candidate_at;
+    uint16_t agreeing;
+    uint32_t reacquired;
 } nsnt_estimator_q_t;
 
 /* Converts a configuration that passed nsnt_estimator_check. Returns

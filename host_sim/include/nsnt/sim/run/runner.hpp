@@ -111,6 +111,7 @@ struct RealisticStats {
     CameraStats camera;                // what the camera model generated
     std::uint32_t camera_accepted = 0; // firmware counters at the end
     std::uint32_t camera_rejected = 0;
+    std::uint32_t camera_reacquired = 0;    // restarts of the estimate from agreeing gated-out samples
     double max_current_A = 0.0;             // largest |motor current| at a fast tick
     double saturation_fraction = 0.0;       // share of wheel PI outputs at the supply voltage
     bool camera_silent = false;             // NSNT_FAULT_CAMERA_SILENT was raised
