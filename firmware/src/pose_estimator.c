@@ -193,8 +193,8 @@ static void move_rigidly(nsnt_estimator_t *est, uint16_t first, const nsnt_pose_
         nsnt_pose_t *p = &est->history[k].pose;
         const float rx = p->x_m - at->x_m;
         const float ry = p->y_m - at->y_m;
-        p->x_m = cx + ((c * rx) - (s * ry));
-        p->y_m = cy + ((s * rx) + (c * ry));
+        p->x_m = (cx + (c * rx)) - (s * ry); /* the association of the sums is part of the result */
+        p->y_m = (cy + (s * rx)) + (c * ry);
         p->theta_rad += dth;
         if (k == est->newest) {
             break;
@@ -221,8 +221,8 @@ static int16_t agrees_with_candidate(const nsnt_estimator_t *est, const nsnt_pos
         const nsnt_sincos_t sc = nsnt_sincosf(cz->theta_rad - ca->theta_rad);
         const float ox = at->x_m - ca->x_m;
         const float oy = at->y_m - ca->y_m;
-        const float px = cz->x_m + ((sc.cosine * ox) - (sc.sine * oy));
-        const float py = cz->y_m + ((sc.sine * ox) + (sc.cosine * oy));
+        const float px = (cz->x_m + (sc.cosine * ox)) - (sc.sine * oy);
+        const float py = (cz->y_m + (sc.sine * ox)) + (sc.cosine * oy);
         const float ptheta = cz->theta_rad + (at->theta_rad - ca->theta_rad);
         agrees = (int16_t)(outside_gate(&est->cfg, z->x_m - px, z->y_m - py,
                                         nsnt_unwrap_near(z->theta_rad, ptheta) - ptheta, 1.0e-6f * (float)gap_us) == 0);
