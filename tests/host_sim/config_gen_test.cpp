@@ -106,7 +106,7 @@ TEST(ConfigGen, CompiledEaFileEqualsTheSimulatorsConfigurationBitForBit) {
     expect_same_bits(&ge.gate_growth_mps, &e.gate_growth_mps, 1, "gate_growth_mps");
     expect_same_bits(&ge.silence_timeout_s, &e.silence_timeout_s, 1, "silence_timeout_s");
     EXPECT_EQ(ge.reacquire_fixes, e.reacquire_fixes);
-    EXPECT_EQ(ge.reacquire_fixes, 3u) << "EA takes the documented default";
+    EXPECT_EQ(ge.reacquire_fixes, 0u) << "EA takes the documented default (off)";
     EXPECT_EQ(ge.compensate_latency, e.compensate_latency);
 
     const float ramp_s = static_cast<float>(parsed.scenario->realistic.estimator.stop_ramp_s);

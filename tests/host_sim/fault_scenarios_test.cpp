@@ -66,14 +66,12 @@ const Expectation kExpectations[] = {
     // Not detected: random wheel speeds (up to ~2000 rad/s) pass unchecked; the estimate still
     // takes enough camera fixes not to fall silent.
     {"wheel_encoder_garbled.yaml", false, 0.0, 0, 0, -1.0},
-    // Not detected: odometry disagrees with the camera, and the estimator's re-acquisition
-    // (controller.estimator.reacquire_fixes) restarts it from the camera 10 times in the 10 s
-    // instead of letting the gate lock out into the silence stop (detected at 5.13 s with
-    // reacquire_fixes: 0). The vehicle drives on with up to 106 mm of error and jackknifes,
-    // and converges again once the encoder counts (final 0.25 mm). A fault for repeated
-    // re-acquisitions (odometry at odds with the camera) is not built yet. The tractor stands
-    // for a moment at 24.05 s while it manoeuvres (not a stop).
-    {"wheel_encoder_stuck.yaml", false, 0.0, 0, 0, 4.5},
+    // 5.13 s, 10.08 s: odometry disagrees with the camera, so its fixes are refused until the
+    // silence stop; the vehicle stands only once the encoder counts again (t = 30 s): the wheel
+    // loop holds the voltage that it needs to see the stuck reading at the zero setpoint.
+    // (With controller.estimator.reacquire_fixes, off by default, the estimate would restart
+    // from the camera instead and the fault would go undetected: docs/estimator.md.)
+    {"wheel_encoder_stuck.yaml", true, 5.5, NSNT_FAULT_CAMERA_SILENT, 0, 10.5},
 };
 
 // Names a row by its file in test output (gtest would print its bytes).

@@ -310,14 +310,15 @@ TEST_P(RealisticExperiments, ECStaysBounded) {
 
 // EA with seed 90: the first camera sample (t = 0.09 s) is an outlier, 0.24 rad
 // and 5 cm off. Without re-acquisition every later sample is gated out and the
-// silence timeout stops the vehicle at 5 s; with it (the default, K = 3) the
-// estimate restarts from the third agreeing sample (t = 0.21 s) and EA
+// silence timeout stops the vehicle at 5 s; with it (K = 3; off by default,
+// docs/estimator.md) the estimate restarts from the third agreeing sample (t = 0.21 s) and EA
 // converges. Measured: final position error 0.596 mm (float core), 0.592 mm
 // (fixed) at 20 s.
 TEST_P(RealisticExperiments, EASeed90ReacquiresAfterAnOutlierFirstFix) {
     Scenario s = shortened(load("EA.yaml"), 20.0, 15.0);
     s.realistic.sensors.seed = 90;
-    ASSERT_EQ(s.realistic.estimator.reacquire_fixes, 3);
+    ASSERT_EQ(s.realistic.estimator.reacquire_fixes, 0) << "off by default";
+    s.realistic.estimator.reacquire_fixes = 3;
     const RunResult r = run_realistic(s, false, GetParam());
     print_figures("EA seed 90", r);
     std::printf("[ figures ] EA seed 90, %s core: %u re-acquisition(s), final position error %.3f mm\n",

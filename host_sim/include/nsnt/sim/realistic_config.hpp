@@ -94,7 +94,8 @@ struct EstimatorConfig {
     double gate_heading_rad = 0.15; // [rad]
     double gate_growth_mps = 0.01;  // gate widening per second without a fix [m/s]
     double silence_timeout_s = 5.0; // camera silent after this long without an accepted fix [s]
-    int reacquire_fixes = 3;        // restart from K consecutive agreeing gated-out samples; 0: never
+    int reacquire_fixes =
+        0; // restart from K consecutive agreeing gated-out samples; 0: never (default, see docs/estimator.md)
     bool latency_compensation = true;
     double stop_ramp_s = 1.0;      // the controlled stop's ramp [s]
     std::optional<Chain> trailers; // the predictor's geometry; the true vehicle when absent
