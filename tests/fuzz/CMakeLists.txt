@@ -18,6 +18,10 @@
 set(fuzz_targets scenario can_decode can_link control_task pil_wire)
 set(NSNT_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz.* ctest runs its target")
 
+# nsnt-fuzz-all: every fuzz program and the seed writer (what the CMake build
+# preset "fuzz" builds), so that the list of targets lives only here.
+add_custom_target(nsnt-fuzz-all)
+
 if(NSNT_FUZZ_SKIP_REASON)
   foreach(name IN LISTS fuzz_targets)
     add_test(NAME fuzz.${name} COMMAND sh -c "echo 'SKIPPED: ${NSNT_FUZZ_SKIP_REASON}'; exit 77")
@@ -41,10 +45,15 @@ nsnt_fuzz_target(control_task control_task_fuzz.cpp nsnt_task nsnt_hal_host nsnt
 nsnt_fuzz_target(pil_wire pil_wire_fuzz.cpp nsnt_sim)
 target_include_directories(nsnt-fuzz-pil_wire PRIVATE ${PROJECT_SOURCE_DIR}/ports/arm_mps2)
 
+foreach(name IN LISTS fuzz_targets)
+  add_dependencies(nsnt-fuzz-all nsnt-fuzz-${name})
+endforeach()
+
 add_executable(nsnt-fuzz-seeds make_seeds.cpp)
 target_link_libraries(nsnt-fuzz-seeds PRIVATE nsnt_can_codec nsnt_sim) # nsnt_sim: the PIL protocol
 target_include_directories(nsnt-fuzz-seeds PRIVATE ${PROJECT_SOURCE_DIR}/ports/arm_mps2)
 nsnt_host_warnings(nsnt-fuzz-seeds)
+add_dependencies(nsnt-fuzz-all nsnt-fuzz-seeds)
 
 set(seeds_scenario ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/tests/host_sim/data/bad_scenarios)
 foreach(name IN LISTS fuzz_targets)
